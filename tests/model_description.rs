@@ -53,3 +53,64 @@ fn readme_variable_table_matches_the_variable_table() {
         "README.md's variable table is out of date: paste `cargo run --bin gen-model-description -- --markdown`"
     );
 }
+
+/// Each OSP-IS port is a real quasi-port: its variables exist with the unit the file states,
+/// effort and displacement have opposite causality, components pair up one to one, and group
+/// names are unique (libcosim finds nested groups by name). The checked-in files are current.
+#[test]
+fn osp_ports_pair_an_effort_with_a_displacement_of_opposite_causality() {
+    use mps_tank::fmi2::osp;
+    use mps_tank::fmi2::variables::Causality;
+    for info in [tank::model_info(), ship_roll::model_info()] {
+        assert!(
+            !info.osp_ports.is_empty(),
+            "{} declares no port",
+            info.model_name
+        );
+        let mut names = std::collections::HashSet::new();
+        for port in &info.osp_ports {
+            assert_eq!(port.effort.len(), port.displacement.len(), "{}", port.name);
+            let causality = |name: &str| {
+                info.variable_named(name)
+                    .unwrap_or_else(|| panic!("{}: no variable {name}", port.name))
+                    .causality
+            };
+            let effort = causality(port.effort[0]);
+            let displacement = causality(port.displacement[0]);
+            assert!(
+                matches!(
+                    (effort, displacement),
+                    (Causality::Output, Causality::Input) | (Causality::Input, Causality::Output)
+                ),
+                "{}: effort {effort:?}, displacement {displacement:?}",
+                port.name
+            );
+            for v in &port.effort {
+                assert_eq!(causality(v), effort, "{v}");
+            }
+            for v in &port.displacement {
+                assert_eq!(causality(v), displacement, "{v}");
+            }
+            for group in ["", ".effort", ".displacement"] {
+                assert!(names.insert(format!("{}{group}", port.name)));
+            }
+        }
+        let text = osp::osp_model_description(&info).expect("ports");
+        for port in &info.osp_ports {
+            for v in port.effort.iter().chain(&port.displacement) {
+                let unit = info.variable_named(v).and_then(|x| x.unit).expect("unit");
+                assert!(text.contains(&format!("<Variable ref=\"{v}\" unit=\"{unit}\"/>")));
+                assert!(text.contains(&format!("<Unit name=\"{unit}\">")));
+            }
+        }
+        let path = format!(
+            "{}/modelDescription/{}",
+            env!("CARGO_MANIFEST_DIR"),
+            osp::file_name(&info)
+        );
+        assert!(
+            std::fs::read_to_string(&path).ok().as_deref() == Some(text.as_str()),
+            "{path} is out of date: run `cargo run --bin gen-model-description`"
+        );
+    }
+}

@@ -1,6 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- A ship (ShipRoll) with an anti-roll tank (MpsTank), 10 ms steps: the ship's roll angle
-     drives the tank, the tank's moment drives the ship. FMU paths are relative to this file. -->
+<!-- A ship (ShipRoll) with an anti-roll tank (MpsTank), 10 ms steps, wired by OSP-IS port:
+     ship.roll and tank.roll are AngularMechanicalQuasiPorts (declared in each model's
+     <model>_OspModelDescription.xml beside the FMU), so one group connection carries the roll
+     angle to the tank and the tank's moment back to the ship. FMU paths are relative to this
+     file. -->
 <OspSystemStructure xmlns="http://opensimulationplatform.com/MSMI/OSPSystemStructure" version="0.1">
   <StartTime>0.0</StartTime>
   <BaseStepSize>0.01</BaseStepSize>
@@ -16,13 +19,9 @@
     </Simulator>
   </Simulators>
   <Connections>
-    <VariableConnection>
-      <Variable simulator="ship" name="roll.theta"/>
-      <Variable simulator="tank" name="motion.theta"/>
-    </VariableConnection>
-    <VariableConnection>
-      <Variable simulator="tank" name="moment.y"/>
-      <Variable simulator="ship" name="tank.moment"/>
-    </VariableConnection>
+    <VariableGroupConnection>
+      <VariableGroup simulator="ship" name="ship.roll"/>
+      <VariableGroup simulator="tank" name="tank.roll"/>
+    </VariableGroupConnection>
   </Connections>
 </OspSystemStructure>

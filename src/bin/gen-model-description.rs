@@ -1,16 +1,30 @@
-//! Writes the modelDescription.xml of each exported model from its variable table
-//! (`--check` compares instead; `--markdown` prints the README's MpsTank variable table).
+//! Writes the modelDescription.xml and the OSP-IS `<model>_OspModelDescription.xml` of each
+//! exported model from its variable table (`--check` compares instead; `--markdown` prints the
+//! README's MpsTank variable table).
 
+use mps_tank::fmi2::osp;
 use mps_tank::fmi2::variables::{ModelInfo, markdown_table};
 use mps_tank::fmi2::xml::model_description;
 use mps_tank::models::{ship_roll, tank};
 
-/// Each model and where its XML lives.
+/// Each model and where its modelDescription.xml lives.
 fn models() -> [(ModelInfo, &'static str); 2] {
     [
         (tank::model_info(), "modelDescription/modelDescription.xml"),
         (ship_roll::model_info(), "modelDescription/ShipRoll.xml"),
     ]
+}
+
+/// Every generated file: path relative to the crate and its text.
+fn files() -> Vec<(String, String)> {
+    let mut out = Vec::new();
+    for (info, rel) in models() {
+        out.push((rel.to_string(), model_description(&info)));
+        if let Some(text) = osp::osp_model_description(&info) {
+            out.push((format!("modelDescription/{}", osp::file_name(&info)), text));
+        }
+    }
+    out
 }
 
 fn main() {
@@ -21,9 +35,8 @@ fn main() {
     }
     let check = args.iter().any(|a| a == "--check");
     let mut stale = false;
-    for (info, rel) in models() {
+    for (rel, text) in files() {
         let path = format!("{}/{rel}", env!("CARGO_MANIFEST_DIR"));
-        let text = model_description(&info);
         if check {
             if std::fs::read_to_string(&path).unwrap_or_default() != text {
                 eprintln!("{path} is out of date: run `cargo run --bin gen-model-description`");

@@ -173,6 +173,44 @@ pub struct Enumeration {
     pub items: Vec<(&'static str, i32, &'static str)>,
 }
 
+/// The kind of an OSP-IS quasi-port: an effort (force or torque) paired with a displacement
+/// of opposite causality, so that two models connect by one group connection.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum OspPortKind {
+    /// Force + LinearDisplacement.
+    LinearMechanicalQuasi,
+    /// Torque + AngularDisplacement.
+    AngularMechanicalQuasi,
+}
+
+impl OspPortKind {
+    /// Element names: the port, its effort group and its displacement group.
+    pub fn xml_names(self) -> (&'static str, &'static str, &'static str) {
+        match self {
+            OspPortKind::LinearMechanicalQuasi => {
+                ("LinearMechanicalQuasiPort", "Force", "LinearDisplacement")
+            }
+            OspPortKind::AngularMechanicalQuasi => (
+                "AngularMechanicalQuasiPort",
+                "Torque",
+                "AngularDisplacement",
+            ),
+        }
+    }
+}
+
+/// One OSP-IS port (written to `<model>_OspModelDescription.xml`). Group names must be unique
+/// within the model: libcosim looks nested groups up by name.
+#[derive(Clone, Debug, PartialEq)]
+pub struct OspPort {
+    pub kind: OspPortKind,
+    pub name: &'static str,
+    /// Variables of the effort group (force / torque), in component order.
+    pub effort: Vec<&'static str>,
+    /// Variables of the displacement group, in the same component order.
+    pub displacement: Vec<&'static str>,
+}
+
 /// Everything the XML and the ABI need to know about a model.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ModelInfo {
@@ -187,6 +225,8 @@ pub struct ModelInfo {
     pub default_step: f64,
     pub default_stop: f64,
     pub variables: Vec<Variable>,
+    /// OSP-IS ports over the variables above.
+    pub osp_ports: Vec<OspPort>,
 }
 
 impl ModelInfo {
@@ -194,6 +234,10 @@ impl ModelInfo {
         self.variables
             .iter()
             .find(|v| v.var_type == var_type && v.value_reference == vr)
+    }
+
+    pub fn variable_named(&self, name: &str) -> Option<&Variable> {
+        self.variables.iter().find(|v| v.name == name)
     }
 }
 

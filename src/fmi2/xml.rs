@@ -1,13 +1,13 @@
 //! modelDescription.xml written with quick-xml from the variable table.
 
-use super::variables::{Causality, ModelInfo, VarType};
+use super::variables::{Causality, ModelInfo, Unit, VarType};
 use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use std::io::Cursor;
 
-type W = Writer<Cursor<Vec<u8>>>;
+pub(crate) type W = Writer<Cursor<Vec<u8>>>;
 
-fn start(w: &mut W, name: &str, attrs: &[(&str, &str)]) -> std::io::Result<()> {
+pub(crate) fn start(w: &mut W, name: &str, attrs: &[(&str, &str)]) -> std::io::Result<()> {
     let mut e = BytesStart::new(name);
     for (k, v) in attrs {
         e.push_attribute((*k, *v));
@@ -15,7 +15,7 @@ fn start(w: &mut W, name: &str, attrs: &[(&str, &str)]) -> std::io::Result<()> {
     w.write_event(Event::Start(e))
 }
 
-fn empty(w: &mut W, name: &str, attrs: &[(&str, &str)]) -> std::io::Result<()> {
+pub(crate) fn empty(w: &mut W, name: &str, attrs: &[(&str, &str)]) -> std::io::Result<()> {
     let mut e = BytesStart::new(name);
     for (k, v) in attrs {
         e.push_attribute((*k, *v));
@@ -23,57 +23,18 @@ fn empty(w: &mut W, name: &str, attrs: &[(&str, &str)]) -> std::io::Result<()> {
     w.write_event(Event::Empty(e))
 }
 
-fn end(w: &mut W, name: &str) -> std::io::Result<()> {
+pub(crate) fn end(w: &mut W, name: &str) -> std::io::Result<()> {
     w.write_event(Event::End(BytesEnd::new(name)))
 }
 
-/// The XML text of a model's description.
-pub fn model_description(info: &ModelInfo) -> String {
-    render(info).expect("writing XML into memory cannot fail")
-}
-
-fn render(info: &ModelInfo) -> std::io::Result<String> {
-    let mut w = Writer::new_with_indent(Cursor::new(Vec::new()), b' ', 2);
-    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    let n_vars = info.variables.len().to_string();
-    start(
-        &mut w,
-        "fmiModelDescription",
-        &[
-            ("fmiVersion", "2.0"),
-            ("modelName", info.model_name),
-            ("guid", info.guid),
-            ("description", info.description),
-            (
-                "generationTool",
-                concat!("mps-tank ", env!("CARGO_PKG_VERSION")),
-            ),
-            ("version", info.version),
-            ("variableNamingConvention", "structured"),
-            ("numberOfEventIndicators", "0"),
-        ],
-    )?;
-    let _ = n_vars;
-    empty(
-        &mut w,
-        "CoSimulation",
-        &[
-            ("modelIdentifier", info.model_identifier),
-            ("needsExecutionTool", "false"),
-            ("canHandleVariableCommunicationStepSize", "true"),
-            ("canInterpolateInputs", "true"),
-            ("maxOutputDerivativeOrder", "0"),
-            ("canRunAsynchronuously", "false"),
-            ("canBeInstantiatedOnlyOncePerProcess", "false"),
-            ("canNotUseMemoryManagementFunctions", "true"),
-            ("canGetAndSetFMUstate", "true"),
-            ("canSerializeFMUstate", "true"),
-            ("providesDirectionalDerivative", "false"),
-        ],
-    )?;
-    start(&mut w, "UnitDefinitions", &[])?;
-    for u in &info.units {
-        start(&mut w, "Unit", &[("name", u.name)])?;
+/// `<UnitDefinitions>` with SI base-unit exponents (the same form in FMI and OSP-IS files).
+pub(crate) fn unit_definitions<'a>(
+    w: &mut W,
+    units: impl IntoIterator<Item = &'a Unit>,
+) -> std::io::Result<()> {
+    start(w, "UnitDefinitions", &[])?;
+    for u in units {
+        start(w, "Unit", &[("name", u.name)])?;
         let (kg, m, s, rad) = (
             u.kg.to_string(),
             u.m.to_string(),
@@ -91,10 +52,56 @@ fn render(info: &ModelInfo) -> std::io::Result<String> {
                 attrs.push((k, v.as_str()));
             }
         }
-        empty(&mut w, "BaseUnit", &attrs)?;
-        end(&mut w, "Unit")?;
+        empty(w, "BaseUnit", &attrs)?;
+        end(w, "Unit")?;
     }
-    end(&mut w, "UnitDefinitions")?;
+    end(w, "UnitDefinitions")?;
+    Ok(())
+}
+
+/// The XML text of a model's description.
+pub fn model_description(info: &ModelInfo) -> String {
+    render(info).expect("writing XML into memory cannot fail")
+}
+
+fn render(info: &ModelInfo) -> std::io::Result<String> {
+    let mut w = Writer::new_with_indent(Cursor::new(Vec::new()), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    start(
+        &mut w,
+        "fmiModelDescription",
+        &[
+            ("fmiVersion", "2.0"),
+            ("modelName", info.model_name),
+            ("guid", info.guid),
+            ("description", info.description),
+            (
+                "generationTool",
+                concat!("mps-tank ", env!("CARGO_PKG_VERSION")),
+            ),
+            ("version", info.version),
+            ("variableNamingConvention", "structured"),
+            ("numberOfEventIndicators", "0"),
+        ],
+    )?;
+    empty(
+        &mut w,
+        "CoSimulation",
+        &[
+            ("modelIdentifier", info.model_identifier),
+            ("needsExecutionTool", "false"),
+            ("canHandleVariableCommunicationStepSize", "true"),
+            ("canInterpolateInputs", "true"),
+            ("maxOutputDerivativeOrder", "0"),
+            ("canRunAsynchronuously", "false"),
+            ("canBeInstantiatedOnlyOncePerProcess", "false"),
+            ("canNotUseMemoryManagementFunctions", "true"),
+            ("canGetAndSetFMUstate", "true"),
+            ("canSerializeFMUstate", "true"),
+            ("providesDirectionalDerivative", "false"),
+        ],
+    )?;
+    unit_definitions(&mut w, &info.units)?;
     if !info.enumerations.is_empty() {
         start(&mut w, "TypeDefinitions", &[])?;
         for e in &info.enumerations {

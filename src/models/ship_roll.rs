@@ -5,7 +5,7 @@
 
 use crate::fmi2::instance::standard_log_categories;
 use crate::fmi2::model::CoSimModel;
-use crate::fmi2::variables::{ModelInfo, Unit, Variable};
+use crate::fmi2::variables::{ModelInfo, OspPort, OspPortKind, Unit, Variable};
 
 pub const GUID: &str = "{0b6f7a52-9c1e-4d8f-b3a4-2e5d6c7f8a91}";
 
@@ -108,6 +108,13 @@ pub fn model_info() -> ModelInfo {
         log_categories: standard_log_categories(),
         default_step: 0.01,
         default_stop: 20.0,
+        // The hull's side of the coupling: roll angle out, the tank's moment in.
+        osp_ports: vec![OspPort {
+            kind: OspPortKind::AngularMechanicalQuasi,
+            name: "ship.roll",
+            effort: vec!["tank.moment"],
+            displacement: vec!["roll.theta"],
+        }],
         variables: v,
     }
 }

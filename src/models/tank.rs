@@ -8,7 +8,9 @@
 
 use crate::fmi2::instance::standard_log_categories;
 use crate::fmi2::model::CoSimModel;
-use crate::fmi2::variables::{Enumeration, ModelInfo, Unit, VarType, Variable};
+use crate::fmi2::variables::{
+    Enumeration, ModelInfo, OspPort, OspPortKind, Unit, VarType, Variable,
+};
 use crate::mps::kinematics::{TankKinematics, TankPose};
 use crate::mps::{
     Measurements, PressureScheme, SceneConfig, SchemeOptions, Solver, SolverSettings, Vec2,
@@ -298,6 +300,22 @@ pub fn model_info() -> ModelInfo {
         log_categories: standard_log_categories(),
         default_step: 0.01,
         default_stop: 10.0,
+        // The ship-motion side of the coupling: displacement in, effort out. The force is in
+        // the tank frame (the inertial frame when theta = 0); the moment is frame-independent.
+        osp_ports: vec![
+            OspPort {
+                kind: OspPortKind::AngularMechanicalQuasi,
+                name: "tank.roll",
+                effort: vec!["moment.y"],
+                displacement: vec!["motion.theta"],
+            },
+            OspPort {
+                kind: OspPortKind::LinearMechanicalQuasi,
+                name: "tank.translation",
+                effort: vec!["force.x", "force.z"],
+                displacement: vec!["motion.x", "motion.z"],
+            },
+        ],
         variables: v,
     }
 }

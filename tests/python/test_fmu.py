@@ -62,3 +62,19 @@ def test_exports_exactly_the_34_fmi2_functions():
     fmi2 = sorted(line.split()[-1] for line in out.splitlines() if line.split()[-1].startswith("fmi2"))
     assert len(fmi2) == 34, fmi2
     assert len(set(fmi2)) == 34
+
+
+def test_fmu_carries_its_osp_port_declaration():
+    """The OSP-IS file is packed into the FMU and also lies beside it, where libcosim looks."""
+    import zipfile
+    import xml.etree.ElementTree as ET
+
+    with zipfile.ZipFile(FMU) as z:
+        inside = z.read("OspModelDescription.xml").decode()
+    beside = open(FMU.replace("MpsTank.fmu", "MpsTank_OspModelDescription.xml")).read()
+    assert inside == beside
+    ns = {"osp": "http://opensimulationplatform.com/MSMI/OSPModelDescription"}
+    port = ET.fromstring(inside).find("osp:VariableGroups/osp:AngularMechanicalQuasiPort", ns)
+    assert port.get("name") == "tank.roll"
+    assert port.find("osp:Torque/osp:Variable", ns).get("ref") == "moment.y"
+    assert port.find("osp:AngularDisplacement/osp:Variable", ns).get("ref") == "motion.theta"

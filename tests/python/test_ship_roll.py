@@ -70,13 +70,14 @@ def test_coupling_example_runs(tmp_path):
     assert len(out.read_text().splitlines()) == 31
 
 
-def test_libcosim_and_fmpy_masters_agree():
-    """The same ship + tank system in libcosim (examples/osp/ShipRollTank.xml) and in the fmpy
-    master of examples/ship_roll.py: roll amplitudes over 2 s within 5 % (libcosim steps both
-    FMUs with the other's previous outputs and passes no input derivatives)."""
-    import subprocess
-    import sys
+# The three-master comparison runs 4 s and compares the roll amplitude over the last second,
+# long enough for the tank to take a quarter off the ship's amplitude (0.0247 rad without water,
+# 0.0181 rad with it, fmpy master).
+STOP = 4.0
 
+
+def libcosim_roll_amplitude():
+    """examples/osp/ShipRollTank.xml in libcosim (wired by OSP-IS port)."""
     from libcosimpy.CosimEnums import CosimVariableType
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimObserver import CosimObserver
@@ -88,20 +89,54 @@ def test_libcosim_and_fmpy_masters_agree():
     observer = CosimObserver.create_time_series()
     execution.add_observer(observer)
     observer.start_time_series(ship, value_reference=theta_vr, variable_type=CosimVariableType.REAL)
-    assert execution.simulate_until(int(2.0 * 1e9))
+    assert execution.simulate_until(int(STOP * 1e9))
+    n = int(round(STOP / 0.01))
     _times, _steps, theta = observer.time_series_real_samples(ship, value_reference=theta_vr, from_step=0,
-                                                              sample_count=250)
-    cosim_amp = 0.5 * (max(theta[150:]) - min(theta[150:]))
+                                                              sample_count=n + 50)
+    assert len(theta) == n
+    return 0.5 * (max(theta[3 * n // 4:]) - min(theta[3 * n // 4:]))
+
+
+def fmpy_roll_amplitude(depth=0.1):
+    """examples/ship_roll.py (fmpy FMU2Slave, passes input derivatives)."""
+    import subprocess
+    import sys
 
     script = os.path.join(HERE, "..", "..", "examples", "ship_roll.py")
     out = os.path.join(os.path.dirname(SHIP), "ship_roll_test.csv")
-    subprocess.run([sys.executable, script, "--stop", "2.0", "--depth", "0.1", "--out", out], check=True,
-                   capture_output=True)
+    subprocess.run([sys.executable, script, "--stop", str(STOP), "--depth", str(depth), "--out", out],
+                   check=True, capture_output=True)
     rows = np.genfromtxt(out, delimiter=",", names=True)
-    late = rows["rolltheta"][150:]
-    fmpy_amp = 0.5 * (late.max() - late.min())
-    print(f"roll amplitude over 1.5-2 s: libcosim {cosim_amp:.5f} rad, fmpy master {fmpy_amp:.5f} rad")
-    assert abs(cosim_amp - fmpy_amp) / fmpy_amp < 0.05, (cosim_amp, fmpy_amp)
+    late = rows["rolltheta"][3 * len(rows) // 4:]
+    return 0.5 * (late.max() - late.min())
+
+
+def rust_roll_amplitude():
+    """examples/ship_roll.rs (the fmi crate); it prints the amplitude over the last quarter."""
+    import re
+    import subprocess
+
+    root = os.path.abspath(os.path.join(HERE, "..", ".."))
+    r = subprocess.run(["cargo", "run", "--release", "--quiet", "--example", "ship_roll", "--", str(STOP), "0.1"],
+                       cwd=root, check=True, capture_output=True, text=True)
+    return float(re.search(r"water: ([0-9.eE+-]+) rad", r.stdout).group(1))
+
+
+def test_three_masters_agree():
+    """One ship + tank system (0.1 m fill, 10 ms steps, 4 s) under three masters: libcosim with
+    the OSP-IS port connection, fmpy and the Rust fmi crate. Their roll amplitudes over 3-4 s
+    agree within 5 % of each other, and all differ from the ship without water by far more. They differ by design in what the tank gets: fmpy passes roll
+    rate and acceleration as input derivatives, the other two pass the angle only and the tank
+    extrapolates from its history; libcosim also steps both models from the other's previous
+    outputs (Jacobi), the other two Gauss-Seidel."""
+    amps = {"libcosim": libcosim_roll_amplitude(), "fmpy": fmpy_roll_amplitude(), "rust": rust_roll_amplitude()}
+    dry = fmpy_roll_amplitude(depth=0.0)
+    print("roll amplitude over 3-4 s: " + ", ".join(f"{k} {v:.5f} rad" for k, v in amps.items())
+          + f"; no water {dry:.5f} rad")
+    # The agreement means something only if the tank changes the answer by more than the spread.
+    assert all(a < 0.85 * dry for a in amps.values()), (amps, dry)
+    spread = (max(amps.values()) - min(amps.values())) / min(amps.values())
+    assert spread < 0.05, amps
 
 
 def test_a_master_that_retries_steps_gets_the_same_answer():
