@@ -259,6 +259,9 @@
     <ScalarVariable name="solver.max_courant" valueReference="350" description="Largest Courant number in the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
+    <ScalarVariable name="solver.min_pair_distance" valueReference="351" description="Smallest fluid pair distance over l0 in the last communication step (clustering if far below 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
     <ScalarVariable name="solver.healthy" valueReference="410" description="False once a step failed" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
@@ -301,6 +304,7 @@
       <Unknown index="70"/>
       <Unknown index="71"/>
       <Unknown index="72"/>
+      <Unknown index="73"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="37"/>
@@ -339,6 +343,7 @@
       <Unknown index="70"/>
       <Unknown index="71"/>
       <Unknown index="72"/>
+      <Unknown index="73"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

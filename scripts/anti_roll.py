@@ -1,11 +1,14 @@
 """Anti-roll (tuned liquid) tank: roll amplitude of ShipRoll against wave period, without water,
 with a shallow fill and with the fill tuned to the ship's roll period (1.3 s; the tank's first
-sloshing period is 1.32 s at 0.3 m). Writes docs/anti-roll.csv and docs/anti-roll.png.
+sloshing period is 1.32 s at 0.3 m), against the linear theory of scripts/linear_tank.py. The
+tuned tank also runs at a quarter of the wave moment, to see the particle model approach the
+linear theory as the motion gets small. Writes docs/anti-roll.csv and docs/anti-roll.png.
 
-    .venv/bin/python scripts/anti_roll.py        (about 5 minutes on 2 cores)
+    .venv/bin/python scripts/anti_roll.py        (about 15 minutes on 2 cores)
 
 Each point is a 25 s coupled run (fmpy master of examples/ship_roll.py, 10 ms steps, l0 = 0.02 m);
-the amplitude is half the peak-to-peak roll over the last 5 s.
+the amplitude is half the peak-to-peak roll over the last 5 s. The chart shows amplitude per unit
+wave moment, so one linear curve serves both wave moments.
 """
 import csv
 import math
@@ -14,28 +17,49 @@ import sys
 from multiprocessing import Pool
 
 import matplotlib
+import numpy as np
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 sys.path.insert(0, os.path.join(ROOT, "examples"))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+from fmpy import read_model_description  # noqa: E402
+from linear_tank import RollingTank, ship_roll_amplitude  # noqa: E402
 from ship_roll import couple  # noqa: E402
 
-PERIODS = [0.9, 1.0, 1.1, 1.2, 1.25, 1.3, 1.35, 1.4, 1.5, 1.7, 1.9]
-DEPTHS = {"no water": 0.0, "0.1 m (shallow)": 0.1, "0.3 m (tuned)": 0.3}
+PERIODS = [0.9, 1.0, 1.05, 1.1, 1.15, 1.2, 1.25, 1.3, 1.35, 1.4, 1.5, 1.6, 1.7, 1.8, 1.9, 2.0, 2.2, 2.4, 2.6]
+# (label, fill depth m, wave moment N m)
+CASES = [("no water", 0.0, 2.0), ("0.1 m (shallow)", 0.1, 2.0), ("0.3 m (tuned)", 0.3, 2.0),
+         ("0.3 m (tuned), M0/4", 0.3, 0.5)]
 STOP, LAST = 25.0, 5.0
+TANK = dict(length=1.0, breadth=0.1, pivot=(0.5, 0.0))  # MpsTank defaults, pivot as in couple()
+
+
+def ship_parameters():
+    """The ship's linear coefficients, read from ShipRoll's own defaults."""
+    md = read_model_description(os.path.join(ROOT, "target", "fmu", "ShipRoll.fmu"))
+    start = {v.name: float(v.start) for v in md.modelVariables if v.causality == "parameter"}
+    return dict(inertia=start["ship.inertia"] + start["ship.added_inertia"], damping=start["ship.damping"],
+                restoring=start["ship.restoring"])
 
 
 def amplitude(job):
-    period, depth = job
-    rows = couple(stop=STOP, wave_period=period, depth=depth)
+    period, depth, moment = job
+    rows = couple(stop=STOP, wave_period=period, depth=depth, wave_moment=moment)
     late = [r[1] for r in rows if r[0] > STOP - LAST]
-    return period, depth, 0.5 * (max(late) - min(late))
+    return period, depth, moment, 0.5 * (max(late) - min(late))
+
+
+def linear(period, depth, moment, ship):
+    tank = RollingTank(TANK["length"], depth, TANK["breadth"], pivot=TANK["pivot"]) if depth > 0 else None
+    return ship_roll_amplitude(2 * math.pi / period, wave_moment=moment, tank=tank, **ship)
 
 
 def main():
-    jobs = [(p, d) for d in DEPTHS.values() for p in PERIODS]
+    ship = ship_parameters()
+    jobs = [(p, d, m) for _, d, m in CASES for p in PERIODS]
     with Pool(2) as pool:
         results = []
         for k, r in enumerate(pool.imap(amplitude, jobs)):
@@ -45,24 +69,45 @@ def main():
     os.makedirs(os.path.join(ROOT, "docs"), exist_ok=True)
     with open(os.path.join(ROOT, "docs", "anti-roll.csv"), "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["wave_period_s", "fill_depth_m", "roll_amplitude_rad"])
-        w.writerows(results)
-    fig, ax = plt.subplots(figsize=(8, 5))
-    for name, depth in DEPTHS.items():
-        pts = [(p, a) for p, d, a in results if d == depth]
-        ax.plot([p for p, _ in pts], [math.degrees(a) for _, a in pts], "o-", label=name)
+        w.writerow(["wave_period_s", "fill_depth_m", "wave_moment_Nm", "roll_amplitude_rad",
+                    "linear_theory_rad"])
+        for p, d, m, a in results:
+            w.writerow([p, d, m, a, linear(p, d, m, ship)])
+
+    fig, ax = plt.subplots(figsize=(9, 5.5))
+    fine = np.linspace(0.85, 2.7, 400)
+    colours = {}
+    for name, depth, moment in CASES:
+        pts = [(p, a) for p, d, m, a in results if d == depth and m == moment]
+        style = "o-" if moment == 2.0 else "s:"
+        line, = ax.plot([p for p, _ in pts], [math.degrees(a) / moment for _, a in pts], style,
+                        color=colours.get(depth), label=f"MPS, {name}", ms=4)
+        colours[depth] = line.get_color()
+    for name, depth, moment in CASES:
+        if moment != 2.0:
+            continue
+        lin = [math.degrees(linear(p, depth, 1.0, ship)) for p in fine]
+        ax.plot(fine, lin, "--", lw=1, color=colours[depth], label=f"linear theory, {name.split(' (')[0]}")
     ax.axvline(1.3, color="0.7", ls="--", lw=1)
-    ax.text(1.31, ax.get_ylim()[1] * 0.95, "ship roll period", fontsize=8, color="0.4")
+    ax.set_ylim(0, 2.2)
+    ax.text(1.31, 2.1, "ship roll period", fontsize=8, color="0.4")
     ax.set_xlabel("wave period [s]")
-    ax.set_ylabel("roll amplitude [deg]")
+    ax.set_ylabel("roll amplitude / wave moment [deg / (N m)]")
     ax.set_title("ShipRoll + MpsTank: roll response with and without the anti-roll tank", fontsize=10)
     ax.grid(alpha=0.3)
-    ax.legend()
+    ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(os.path.join(ROOT, "docs", "anti-roll.png"), dpi=110)
-    for name, depth in DEPTHS.items():
-        peak = max((a, p) for p, d, a in results if d == depth)
-        print(f"{name:>16}: largest roll {math.degrees(peak[0]):.2f} deg at T = {peak[1]} s")
+    for name, depth, moment in CASES:
+        pts = [(p, a) for p, d, m, a in results if d == depth and m == moment]
+        peak = max(pts, key=lambda x: x[1])
+        notch = min((x for x in pts if 1.2 <= x[0] <= 1.4), key=lambda x: x[1])
+        lin_peak = max(fine, key=lambda p: linear(p, depth, moment, ship))
+        print(f"{name:>20}: largest roll {math.degrees(peak[1]):.2f} deg at T = {peak[0]} s "
+              f"(linear {math.degrees(linear(lin_peak, depth, moment, ship)):.2f} deg at {lin_peak:.2f} s); "
+              f"at 1.3 s {math.degrees(dict(pts)[1.3]):.2f} deg (linear "
+              f"{math.degrees(linear(1.3, depth, moment, ship)):.2f}); smallest near 1.3 s "
+              f"{math.degrees(notch[1]):.2f} deg at {notch[0]} s")
 
 
 if __name__ == "__main__":

@@ -4,33 +4,7 @@
 mod common;
 use common::*;
 use mps_tank::mps::PressureScheme;
-use mps_tank::mps::kinematics::{TankKinematics, TankPose};
-
-/// Resonant sway x = A sin(w t) sin^2(pi t / te) for t < te, then rest: starts and ends at rest
-/// with zero velocity, and leaves a clean first-mode wave behind.
-fn resonant_burst(amp: f64, w: f64, te: f64) -> impl Fn(f64) -> TankKinematics {
-    move |t: f64| {
-        if t >= te {
-            return TankKinematics::default();
-        }
-        let q = std::f64::consts::PI / te;
-        let (s, c) = (w * t).sin_cos();
-        let (e, de, dde) = (
-            0.5 * (1.0 - (2.0 * q * t).cos()),
-            q * (2.0 * q * t).sin(),
-            2.0 * q * q * (2.0 * q * t).cos(),
-        );
-        TankKinematics {
-            pose: TankPose::new(amp * s * e, 0.0, 0.0),
-            velocity: TankPose::new(amp * (w * c * e + s * de), 0.0, 0.0),
-            acceleration: TankPose::new(
-                amp * (-w * w * s * e + 2.0 * w * c * de + s * dde),
-                0.0,
-                0.0,
-            ),
-        }
-    }
-}
+use mps_tank::study::validation::ResonantBurst;
 
 fn period(scheme: PressureScheme) -> (f64, f64) {
     let (l, h, l0) = (0.5, 0.25, 0.01);
@@ -38,7 +12,11 @@ fn period(scheme: PressureScheme) -> (f64, f64) {
     let k = std::f64::consts::PI / l;
     let exact = 2.0 * std::f64::consts::PI / (scene.gravity * k * (k * h).tanh()).sqrt();
     let burst = 3.0 * exact;
-    let motion = resonant_burst(0.002, 2.0 * std::f64::consts::PI / exact, burst);
+    let motion = ResonantBurst {
+        amplitude: 0.002,
+        omega: 2.0 * std::f64::consts::PI / exact,
+        duration: burst,
+    };
     let mut s = solver(scene, scheme);
     // Free oscillation after the burst, over three linear periods: the difference of two
     // gauges near the end walls (a clean first-mode signal; the force carries pressure noise).

@@ -43,6 +43,7 @@ const VR_FORCE_Z: u32 = 331;
 const VR_MOMENT: u32 = 332;
 const VR_GAUGE_OUT: u32 = 340;
 const VR_MAX_COURANT: u32 = 350;
+const VR_MIN_PAIR: u32 = 351;
 const VR_FLUID_PARTICLES: u32 = 400;
 const VR_SUBSTEPS: u32 = 401;
 const VR_PPE_ITERATIONS: u32 = 402;
@@ -259,6 +260,12 @@ pub fn model_info() -> ModelInfo {
         VR_MAX_COURANT,
         "1",
         "Largest Courant number in the last communication step",
+    ));
+    v.push(Variable::real_output(
+        "solver.min_pair_distance",
+        VR_MIN_PAIR,
+        "1",
+        "Smallest fluid pair distance over l0 in the last communication step (clustering if far below 1)",
     ));
     v.push(Variable::output(
         "solver.healthy",
@@ -757,6 +764,9 @@ impl MpsTank {
                 m.gauge_elevation[(g - VR_GAUGE_OUT) as usize]
             }
             VR_MAX_COURANT => r.max_courant,
+            // Before the first step the particles sit on the lattice: pairs are l0 apart.
+            VR_MIN_PAIR if r.substeps == 0 => 1.0,
+            VR_MIN_PAIR => r.min_pair_distance,
             _ => 0.0,
         }
     }

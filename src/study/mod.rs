@@ -1,8 +1,11 @@
 //! Offline studies without an FMU host: a scene file (TOML) -> solver run -> CSV time series and
 //! VTK particle frames. Used by the `mps-tank` command-line runner.
 
+pub mod martin_moyce;
 pub mod motion;
 pub mod output;
 pub mod scenefile;
+pub mod signal;
+pub mod validation;
 
 pub use scenefile::{Study, StudyError};

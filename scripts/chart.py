@@ -1,0 +1,153 @@
+"""Speed against accuracy: every scheme variant (the two shipped schemes and each improvement
+switched on alone) at three particle spacings, four accuracy measures, each run timed. Writes
+docs/speed-accuracy.csv, docs/speed-accuracy.png (Pareto front marked) and the README's
+speed/accuracy table between its `speed-accuracy` markers.
+
+    scripts/chart                 (about 30 minutes on 2 cores; runs one case at a time so the
+                                   timings are not disturbed by each other)
+    scripts/chart --spacings 0.02 --variants improved     (a subset)
+
+Each run is `target/release/mps-study --case C --variant V --spacing L` (src/study/validation.rs
+says what each measure is).
+"""
+import argparse
+import csv
+import io
+import os
+import subprocess
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
+STUDY = os.path.join(ROOT, "target", "release", "mps-study")
+CASES = {
+    "hydrostatic": "hydrostatic wall pressure error",
+    "sloshing-period": "first-mode period error vs linear theory",
+    "dam-break-front": "dam-break front RMS error vs Martin & Moyce",
+    "pressure-noise": "pressure noise (high-pass RMS / amplitude)",
+}
+VARIANTS = ["standard", "standard+mixed-source", "standard+shifting", "standard+symmetric-gradient", "improved"]
+SPACINGS = [0.02, 0.014, 0.01]
+MARKERS = {"standard": "s", "standard+mixed-source": "^", "standard+shifting": "v",
+           "standard+symmetric-gradient": "D", "improved": "o"}
+
+
+def run(case, variant, spacing):
+    r = subprocess.run([STUDY, "--case", case, "--variant", variant, "--spacing", str(spacing)],
+                       capture_output=True, text=True)
+    header = subprocess.run([STUDY, "--header"], capture_output=True, text=True, check=True).stdout
+    rows = list(csv.DictReader(io.StringIO(header + r.stdout)))
+    if not rows:
+        raise SystemExit(f"mps-study gave no row: {r.stderr}")
+    return rows[0]
+
+
+def pareto(points):
+    """Points (time, error, label) not beaten in both time and error by another."""
+    front = [p for p in points if not any(q[0] <= p[0] and q[1] <= p[1] and q[:2] != p[:2] for q in points)]
+    return sorted(front)
+
+
+def plot(rows, path):
+    fig, axes = plt.subplots(2, 2, figsize=(12, 8.5))
+    for ax, (case, title) in zip(axes.flat, CASES.items()):
+        ok = [r for r in rows if r["case"] == case and r["error"] not in ("nan", "")]
+        for variant in VARIANTS:
+            pts = sorted(((float(r["wall_per_simulated_s"]), float(r["error"]), float(r["spacing_m"]))
+                          for r in ok if r["variant"] == variant), key=lambda p: p[0])
+            if not pts:
+                continue
+            ax.plot([p[0] for p in pts], [max(p[1], 1e-5) for p in pts], marker=MARKERS[variant],
+                    label=variant, lw=1, ms=6)
+            for x, y, l0 in pts:
+                ax.annotate(f"{l0:g}", (x, max(y, 1e-5)), fontsize=6, xytext=(3, 3), textcoords="offset points",
+                            color="0.4")
+        pts = [(float(r["wall_per_simulated_s"]), max(float(r["error"]), 1e-5)) for r in ok]
+        front = pareto(pts)
+        ax.plot([p[0] for p in front], [p[1] for p in front], color="k", lw=2.5, alpha=0.25, zorder=0,
+                label="Pareto front")
+        failed = [r for r in rows if r["case"] == case and r["error"] in ("nan", "")]
+        if failed:
+            ax.text(0.02, 0.02, "failed: " + ", ".join(f"{r['variant']}@{r['spacing_m']}" for r in failed),
+                    transform=ax.transAxes, fontsize=6, color="red")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_title(title, fontsize=10)
+        ax.set_xlabel("wall time per simulated second [s] (2 cores)")
+        ax.set_ylabel("relative error")
+        ax.grid(alpha=0.3, which="both")
+    axes.flat[0].legend(fontsize=7)
+    fig.suptitle("MpsTank: speed against accuracy (labels: particle spacing l0 in m)", fontsize=11)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+
+
+def readme_table(rows):
+    lines = ["| variant | l0 [m] | hydrostatic | period | dam-break front | pressure noise | "
+             "wall s per sim. s (hydro / period / dam / noise) |",
+             "|---|---|---|---|---|---|---|"]
+    for variant in VARIANTS:
+        for l0 in SPACINGS:
+            sel = {r["case"]: r for r in rows if r["variant"] == variant and float(r["spacing_m"]) == l0}
+            if len(sel) < len(CASES):
+                continue
+
+            def err(c):
+                e = sel[c]["error"]
+                return "failed" if e in ("nan", "") else f"{100 * float(e):.1f} %"
+
+            def wall(c):
+                w = sel[c]["wall_per_simulated_s"]
+                return "-" if w in ("nan", "") else f"{float(w):.1f}"
+            lines.append(f"| {variant} | {l0:g} | " + " | ".join(err(c) for c in CASES) + " | "
+                         + " / ".join(wall(c) for c in CASES) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def update_readme(table):
+    path = os.path.join(ROOT, "README.md")
+    text = open(path).read()
+    begin, end = "<!-- speed-accuracy:begin (scripts/chart writes this table) -->\n", "<!-- speed-accuracy:end -->"
+    if begin not in text or end not in text:
+        print("README.md has no speed-accuracy markers; table not written", file=sys.stderr)
+        return
+    pre, rest = text.split(begin, 1)
+    _, post = rest.split(end, 1)
+    open(path, "w").write(pre + begin + table + end + post)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--spacings", type=float, nargs="+", default=SPACINGS)
+    ap.add_argument("--variants", nargs="+", default=VARIANTS)
+    ap.add_argument("--cases", nargs="+", default=list(CASES))
+    a = ap.parse_args()
+    jobs = [(c, v, l0) for l0 in a.spacings for v in a.variants for c in a.cases]
+    rows = []
+    for k, (c, v, l0) in enumerate(jobs):
+        r = run(c, v, l0)
+        rows.append(r)
+        print(f"{k + 1}/{len(jobs)} {c:>16} {v:>28} l0={l0:<6} error {r['error']:>12} "
+              f"wall/sim {r['wall_per_simulated_s']:>8} s  {r['detail']}", flush=True)
+    os.makedirs(os.path.join(ROOT, "docs"), exist_ok=True)
+    with open(os.path.join(ROOT, "docs", "speed-accuracy.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    plot(rows, os.path.join(ROOT, "docs", "speed-accuracy.png"))
+    full = set(a.spacings) == set(SPACINGS) and set(a.variants) == set(VARIANTS) and set(a.cases) == set(CASES)
+    if full:
+        update_readme(readme_table(rows))
+    for case in CASES:
+        pts = [(float(r["wall_per_simulated_s"]), float(r["error"]), f"{r['variant']}@{r['spacing_m']}")
+               for r in rows if r["case"] == case and r["error"] not in ("nan", "")]
+        print(f"Pareto front, {case}: " + ", ".join(f"{p[2]} ({p[0]:.1f} s/s, {100 * p[1]:.1f} %)"
+                                                   for p in pareto(pts)))
+
+
+if __name__ == "__main__":
+    main()

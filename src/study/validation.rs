@@ -1,0 +1,347 @@
+//! The accuracy study behind the speed/accuracy chart: four measures against analytic answers
+//! and published experiments, for any scheme variant and spacing, each timed.
+
+use super::martin_moyce;
+use super::signal::{fit_damped_period, mean};
+use crate::mps::kinematics::{AtRest, Harmonic};
+use crate::mps::scheme::GradientModel;
+use crate::mps::{SceneConfig, SchemeOptions, Solver, SolverSettings, TankMotion, TankPose, Vec2};
+use std::f64::consts::PI;
+use std::time::Instant;
+
+/// A named scheme: the two shipped ones and each improvement switched on alone.
+#[derive(Clone, Debug)]
+pub struct Variant {
+    pub name: &'static str,
+    pub options: SchemeOptions,
+}
+
+pub fn variants() -> Vec<Variant> {
+    let standard = SchemeOptions::standard();
+    let improved = SchemeOptions::improved();
+    vec![
+        Variant {
+            name: "standard",
+            options: standard,
+        },
+        Variant {
+            name: "standard+mixed-source",
+            options: SchemeOptions {
+                source: improved.source,
+                ..standard
+            },
+        },
+        Variant {
+            name: "standard+shifting",
+            options: SchemeOptions {
+                shifting: improved.shifting,
+                ..standard
+            },
+        },
+        Variant {
+            name: "standard+symmetric-gradient",
+            options: SchemeOptions {
+                gradient: GradientModel::Symmetric,
+                ..standard
+            },
+        },
+        Variant {
+            name: "improved",
+            options: improved,
+        },
+    ]
+}
+
+pub fn variant(name: &str) -> Option<Variant> {
+    variants().into_iter().find(|v| v.name == name)
+}
+
+/// The four accuracy measures of the chart.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Case {
+    /// Calm tank (1 m, 0.4 m deep): mean relative error of the wall pressure at three sensors
+    /// against rho g (h - z), time mean over 1.5-2 s.
+    Hydrostatic,
+    /// First sloshing mode (0.5 m tank, 0.25 m deep) after a resonant burst: relative error of
+    /// the fitted free-decay period against omega^2 = g k tanh(k h).
+    SloshingPeriod,
+    /// Dam break (a = 0.2 m): RMS relative error of the surge front against Martin & Moyce
+    /// after the best time shift.
+    DamBreakFront,
+    /// Smooth, non-breaking forced sloshing (1 m tank, 0.3 m deep, sway 10 mm at 0.8 of the
+    /// first natural frequency): RMS of the high-pass part of a wall sensor's pressure (signal
+    /// minus its 0.1 s moving average), relative to the amplitude of the smooth part.
+    PressureNoise,
+}
+
+impl Case {
+    pub const ALL: [Case; 4] = [
+        Case::Hydrostatic,
+        Case::SloshingPeriod,
+        Case::DamBreakFront,
+        Case::PressureNoise,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Case::Hydrostatic => "hydrostatic",
+            Case::SloshingPeriod => "sloshing-period",
+            Case::DamBreakFront => "dam-break-front",
+            Case::PressureNoise => "pressure-noise",
+        }
+    }
+
+    pub fn parse(name: &str) -> Option<Case> {
+        Case::ALL.into_iter().find(|c| c.name() == name)
+    }
+}
+
+/// One timed run of one case.
+#[derive(Clone, Debug)]
+pub struct CaseResult {
+    /// The case's error measure (relative, dimensionless).
+    pub error: f64,
+    pub simulated_s: f64,
+    pub wall_s: f64,
+    pub substeps: u64,
+    pub fluid_particles: usize,
+    /// Extra numbers worth reporting (e.g. the dam-break time shift).
+    pub detail: String,
+}
+
+impl CaseResult {
+    pub fn wall_per_simulated_second(&self) -> f64 {
+        self.wall_s / self.simulated_s
+    }
+}
+
+fn tank(l: f64, h: f64, l0: f64) -> SceneConfig {
+    SceneConfig {
+        tank_length: l,
+        tank_height: 2.0 * h,
+        tank_breadth: 1.0,
+        fluid_depth: h,
+        spacing: l0,
+        pivot: Vec2::new(l / 2.0, 0.0),
+        sensors: vec![],
+        gauges: vec![],
+        ..Default::default()
+    }
+}
+
+fn sloshing_omega(scene: &SceneConfig) -> f64 {
+    let k = PI / scene.tank_length;
+    (scene.gravity * k * (k * scene.fluid_depth).tanh()).sqrt()
+}
+
+/// Runs `case` with `options` at spacing `l0`. Errors (a solver failure) are returned as text.
+pub fn run(case: Case, options: SchemeOptions, l0: f64) -> Result<CaseResult, String> {
+    match case {
+        Case::Hydrostatic => hydrostatic(options, l0),
+        Case::SloshingPeriod => sloshing_period(options, l0),
+        Case::DamBreakFront => dam_break_front(options, l0),
+        Case::PressureNoise => pressure_noise(options, l0),
+    }
+}
+
+/// Advances `solver` to each of `times` under `motion`, calling `sample` after each; timed.
+fn timed_run(
+    solver: &mut Solver,
+    motion: &dyn TankMotion,
+    step: f64,
+    end: f64,
+    mut sample: impl FnMut(f64, &Solver),
+) -> Result<f64, String> {
+    let start = Instant::now();
+    let n = (end / step).round() as usize;
+    for k in 1..=n {
+        let t = k as f64 * step;
+        solver.advance_to(t, motion).map_err(|e| e.to_string())?;
+        sample(t, solver);
+    }
+    Ok(start.elapsed().as_secs_f64())
+}
+
+fn solver_for(scene: SceneConfig, options: SchemeOptions) -> Result<Solver, String> {
+    let settings = SolverSettings {
+        scheme: options,
+        ..Default::default()
+    };
+    Solver::new(scene, settings).map_err(|e| e.to_string())
+}
+
+fn result(
+    error: f64,
+    simulated_s: f64,
+    wall_s: f64,
+    solver: &Solver,
+    detail: String,
+) -> CaseResult {
+    CaseResult {
+        error,
+        simulated_s,
+        wall_s,
+        substeps: solver.substeps_total(),
+        fluid_particles: solver.particles().n_fluid,
+        detail,
+    }
+}
+
+fn hydrostatic(options: SchemeOptions, l0: f64) -> Result<CaseResult, String> {
+    let (h, sensors) = (0.4, [0.05, 0.1, 0.2]);
+    let scene = SceneConfig {
+        sensors: sensors.iter().map(|&z| Vec2::new(0.0, z)).collect(),
+        ..tank(1.0, h, l0)
+    };
+    let rho_g = scene.density * scene.gravity;
+    let mut solver = solver_for(scene, options)?;
+    let mut history = vec![Vec::new(); sensors.len()];
+    let wall = timed_run(&mut solver, &AtRest, 0.01, 2.0, |t, s| {
+        if t > 1.5 + 1e-9 {
+            for (k, p) in s.last_report().sensor_mean.iter().enumerate() {
+                history[k].push(*p);
+            }
+        }
+    })?;
+    let errors: Vec<f64> = sensors
+        .iter()
+        .zip(&history)
+        .map(|(z, p)| (mean(p) - rho_g * (h - z)).abs() / (rho_g * (h - z)))
+        .collect();
+    let detail = format!(
+        "sensor errors {}",
+        errors
+            .iter()
+            .map(|e| format!("{:.2}%", 100.0 * e))
+            .collect::<Vec<_>>()
+            .join(" ")
+    );
+    Ok(result(mean(&errors), 2.0, wall, &solver, detail))
+}
+
+/// Sway x = A sin(w t) sin^2(pi t / te) for t < te, then rest: starts and ends at rest with
+/// zero velocity, and leaves a clean first-mode wave behind.
+#[derive(Clone, Copy, Debug)]
+pub struct ResonantBurst {
+    pub amplitude: f64,
+    pub omega: f64,
+    pub duration: f64,
+}
+
+impl TankMotion for ResonantBurst {
+    fn kinematics(&self, t: f64) -> crate::mps::TankKinematics {
+        if t >= self.duration {
+            return crate::mps::TankKinematics::default();
+        }
+        let q = PI / self.duration;
+        let (s, c) = (self.omega * t).sin_cos();
+        let w = self.omega;
+        let (e, de, dde) = (
+            0.5 * (1.0 - (2.0 * q * t).cos()),
+            q * (2.0 * q * t).sin(),
+            2.0 * q * q * (2.0 * q * t).cos(),
+        );
+        let a = self.amplitude;
+        crate::mps::TankKinematics {
+            pose: TankPose::new(a * s * e, 0.0, 0.0),
+            velocity: TankPose::new(a * (w * c * e + s * de), 0.0, 0.0),
+            acceleration: TankPose::new(
+                a * (-w * w * s * e + 2.0 * w * c * de + s * dde),
+                0.0,
+                0.0,
+            ),
+        }
+    }
+}
+
+fn sloshing_period(options: SchemeOptions, l0: f64) -> Result<CaseResult, String> {
+    let (l, h) = (0.5, 0.25);
+    let scene = SceneConfig {
+        gauges: vec![0.05, l - 0.05],
+        ..tank(l, h, l0)
+    };
+    let exact = 2.0 * PI / sloshing_omega(&scene);
+    let burst = 3.0 * exact;
+    let motion = ResonantBurst {
+        amplitude: 0.002,
+        omega: 2.0 * PI / exact,
+        duration: burst,
+    };
+    let mut solver = solver_for(scene, options)?;
+    let (mut ts, mut eta) = (Vec::new(), Vec::new());
+    let end = burst + 3.0 * exact;
+    let wall = timed_run(&mut solver, &motion, 0.01, end, |t, s| {
+        if t > burst {
+            let g = s.measure().gauge_elevation;
+            ts.push(t);
+            eta.push(g[0] - g[1]);
+        }
+    })?;
+    let period = fit_damped_period(&ts, &eta, exact);
+    let detail = format!("period {period:.4} s, linear theory {exact:.4} s");
+    Ok(result(
+        (period - exact).abs() / exact,
+        end,
+        wall,
+        &solver,
+        detail,
+    ))
+}
+
+fn dam_break_front(options: SchemeOptions, l0: f64) -> Result<CaseResult, String> {
+    let a = 0.2;
+    let scene = martin_moyce::scene(a, l0);
+    let g = scene.gravity;
+    let end = martin_moyce::front_duration(a, g);
+    let experiment = martin_moyce::read_reference("martin_moyce_1952.csv")?;
+    let mut solver = solver_for(scene, options)?;
+    let mut front = Vec::new();
+    let wall = timed_run(&mut solver, &AtRest, 0.004, end, |t, s| {
+        let (f, _) = martin_moyce::front_and_height(&s.fluid_positions_tank_frame(), t, a, l0, g);
+        front.push(f);
+    })?;
+    let (rms, shift) = martin_moyce::front_rms_best_shift(&front, &experiment);
+    Ok(result(
+        rms,
+        end,
+        wall,
+        &solver,
+        format!("best shift {shift:+.2} T"),
+    ))
+}
+
+fn pressure_noise(options: SchemeOptions, l0: f64) -> Result<CaseResult, String> {
+    let scene = SceneConfig {
+        sensors: vec![Vec2::new(0.0, 0.1)],
+        tank_breadth: 0.1,
+        ..tank(1.0, 0.3, l0)
+    };
+    let motion = Harmonic {
+        amplitude: TankPose::new(0.01, 0.0, 0.0),
+        omega: 0.8 * sloshing_omega(&scene),
+        ramp: 1.0,
+    };
+    let (dt, end, from) = (0.005, 6.0, 2.0);
+    let mut solver = solver_for(scene, options)?;
+    let mut p = Vec::new();
+    let wall = timed_run(&mut solver, &motion, dt, end, |t, s| {
+        if t > from - 0.06 {
+            p.push(s.measure().sensor_pressure[0]);
+        }
+    })?;
+    // Centred 0.1 s moving average as the smooth part; the edges (half a window) are dropped.
+    let half = (0.05 / dt).round() as usize;
+    let (mut smooth, mut residual) = (Vec::new(), Vec::new());
+    for k in half..p.len() - half {
+        let m = mean(&p[k - half..=k + half]);
+        smooth.push(m);
+        residual.push(p[k] - m);
+    }
+    let rms = (residual.iter().map(|r| r * r).sum::<f64>() / residual.len() as f64).sqrt();
+    let (lo, hi) = smooth
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(a, b), &x| (a.min(x), b.max(x)));
+    let amplitude = 0.5 * (hi - lo);
+    let detail = format!("noise RMS {rms:.1} Pa, smooth amplitude {amplitude:.1} Pa");
+    Ok(result(rms / amplitude, end, wall, &solver, detail))
+}

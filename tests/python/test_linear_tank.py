@@ -1,0 +1,85 @@
+"""MpsTank rolled harmonically at small amplitude against the linear potential-flow theory of a
+rolling rectangular tank (scripts/linear_tank.py), and that theory against its static limit."""
+import math
+import os
+import sys
+
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+HERE = os.path.dirname(__file__)
+sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
+from linear_tank import RollingTank, sloshing_frequency, static_moment_coefficient  # noqa: E402
+
+TANK = os.path.join(HERE, "..", "..", "target", "fmu", "MpsTank.fmu")
+L, H, B = 1.0, 0.3, 0.1  # MpsTank's default tank, filled to its tuned depth
+
+
+def test_theory_reduces_to_the_tilted_tank_at_zero_frequency():
+    """H(0) is the moment of the fluid's weight at the centroid of a tilted rectangle, a result
+    that uses none of the potential-flow machinery."""
+    for depth, zp in [(0.3, 0.0), (0.1, 0.0), (0.3, 0.2)]:
+        tank = RollingTank(L, depth, B, pivot=(L / 2, zp))
+        exact = static_moment_coefficient(L, depth, B, pivot_z=zp)
+        assert abs(tank.moment_coefficient(1e-6).real - exact) < 1e-6 * exact
+
+
+def test_theory_resonates_at_the_first_sloshing_mode():
+    tank = RollingTank(L, H, B)
+    s1 = sloshing_frequency(L, H)
+    below, above = tank.moment_coefficient(0.99 * s1).real, tank.moment_coefficient(1.01 * s1).real
+    assert below > 20 * tank.moment_coefficient(0.0).real and above < -below / 2
+
+
+def forced_roll_moment(omega, amplitude, stop=8.0, step=0.01, ramp=2.0):
+    """Runs MpsTank under theta = amplitude r(t) sin(omega t), r rising smoothly from 0 to 1 over
+    `ramp` seconds (so the free sloshing mode is hardly excited), passing exact derivatives.
+    Returns the moment amplitude per unit roll at omega (least squares over t > ramp + 0.5 s,
+    with the first sloshing mode and a mean fitted alongside)."""
+    md = read_model_description(TANK)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(TANK), modelIdentifier="MpsTank", instanceName="tank")
+    s.instantiate()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.setReal([vr["fluid.depth"], vr["pivot.x"], vr["pivot.z"]], [H, L / 2, 0.0])
+    s.exitInitializationMode()
+    times, moments = [], []
+    for k in range(int(round(stop / step))):
+        t = k * step + step  # the end of the step; the step starts at k * step exactly
+        if t < ramp:
+            a = math.pi / (2 * ramp)
+            r, dr, ddr = math.sin(a * t) ** 2, a * math.sin(2 * a * t), 2 * a * a * math.cos(2 * a * t)
+        else:
+            r, dr, ddr = 1.0, 0.0, 0.0
+        sn, cs = math.sin(omega * t), math.cos(omega * t)
+        theta = amplitude * r * sn
+        rate = amplitude * (dr * sn + r * omega * cs)
+        accel = amplitude * (ddr * sn + 2 * dr * omega * cs - r * omega * omega * sn)
+        s.setReal([vr["motion.theta"]], [theta])
+        s.setRealInputDerivatives([vr["motion.theta"]] * 2, [1, 2], [rate, accel])
+        s.doStep(currentCommunicationPoint=k * step, communicationStepSize=step)
+        times.append(t)
+        moments.append(s.getReal([vr["moment.y"]])[0])
+    s.terminate()
+    s.freeInstance()
+    t, m = np.array(times), np.array(moments)
+    s1 = sloshing_frequency(L, H)
+    sel = t > ramp + 0.5
+    basis = np.column_stack([np.sin(omega * t), np.cos(omega * t), np.sin(s1 * t), np.cos(s1 * t),
+                             np.ones_like(t)])[sel]
+    c, *_ = np.linalg.lstsq(basis, m[sel], rcond=None)
+    return math.hypot(c[0], c[1]) / amplitude
+
+
+def test_forced_roll_moment_follows_linear_theory():
+    """1 degree of roll at l0 = 0.02 m, below, near and above the first sloshing frequency
+    (4.76 rad/s). Measured: -1.3 %, -5.8 %, -7.1 % at 2, 3, 8 rad/s (and -0.8 % at 3 rad/s with
+    l0 = 0.01 m, too slow for the suite). Held to 10 %."""
+    theory = RollingTank(L, H, B)
+    for omega in (2.0, 3.0, 8.0):
+        mps = forced_roll_moment(omega, math.radians(1.0))
+        lin = abs(theory.moment_coefficient(omega))
+        print(f"omega {omega}: |M/theta| MPS {mps:.1f} N m/rad, linear theory {lin:.1f} ({mps / lin - 1:+.1%})")
+        assert abs(mps / lin - 1) < 0.10, (omega, mps, lin)
