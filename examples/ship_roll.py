@@ -29,11 +29,11 @@ def open_slave(name, start):
     return s, vr
 
 
-def couple(stop=20.0, step=0.01, wave_period=1.3, depth=0.1, spacing=0.02, wave_moment=None):
+def couple(stop=20.0, step=0.01, wave_period=1.3, depth=0.1, spacing=0.02, wave_moment=None, ship=None):
     """Runs the coupled ship + tank; returns rows (time, roll.theta, roll.omega, tank.moment).
     depth = 0 runs the ship alone (an empty tank carries no moment); wave_moment = None keeps
-    ShipRoll's default amplitude."""
-    ship_start = {"wave.period": wave_period}
+    ShipRoll's default amplitude; `ship` overrides other ShipRoll parameters by name."""
+    ship_start = {"wave.period": wave_period, **(ship or {})}
     if wave_moment is not None:
         ship_start["wave.moment_amplitude"] = wave_moment
     ship, sv = open_slave("ShipRoll", ship_start)

@@ -6,11 +6,14 @@ linear theory as the motion gets small. Writes docs/anti-roll.csv and docs/anti-
 
     .venv/bin/python scripts/anti_roll.py        (about 15 minutes on 2 cores)
 
-Each point is a 25 s coupled run (fmpy master of examples/ship_roll.py, 10 ms steps, l0 = 0.02 m);
-the amplitude is half the peak-to-peak roll over the last 5 s. The chart shows amplitude per unit
-wave moment, so one linear curve serves both wave moments.
+Each point is a 25 s coupled run (fmpy master of examples/ship_roll.py, 10 ms steps, l0 = 0.02 m).
+Two amplitudes are kept: the response at the wave frequency (least-squares fit of sin/cos over the
+last 15 s; what linear theory predicts, and what the chart shows, per unit wave moment so that one
+linear curve serves both wave moments) and half the peak-to-peak roll over the last 5 s (which
+also contains the roll that the particle model's pressure noise drives at the ship's resonance).
 """
 import csv
+import functools
 import math
 import os
 import sys
@@ -33,7 +36,7 @@ PERIODS = [0.9, 1.0, 1.05, 1.1, 1.15, 1.2, 1.25, 1.3, 1.35, 1.4, 1.5, 1.6, 1.7, 
 # (label, fill depth m, wave moment N m)
 CASES = [("no water", 0.0, 2.0), ("0.1 m (shallow)", 0.1, 2.0), ("0.3 m (tuned)", 0.3, 2.0),
          ("0.3 m (tuned), M0/4", 0.3, 0.5)]
-STOP, LAST = 25.0, 5.0
+STOP, LAST, FIT = 25.0, 5.0, 15.0
 TANK = dict(length=1.0, breadth=0.1, pivot=(0.5, 0.0))  # MpsTank defaults, pivot as in couple()
 
 
@@ -46,14 +49,25 @@ def ship_parameters():
 
 
 def amplitude(job):
+    """(period, depth, moment, amplitude at the wave frequency, half peak-to-peak) [rad]."""
     period, depth, moment = job
-    rows = couple(stop=STOP, wave_period=period, depth=depth, wave_moment=moment)
-    late = [r[1] for r in rows if r[0] > STOP - LAST]
-    return period, depth, moment, 0.5 * (max(late) - min(late))
+    rows = np.array(couple(stop=STOP, wave_period=period, depth=depth, wave_moment=moment))
+    t, theta = rows[:, 0], rows[:, 1]
+    w = 2 * math.pi / period
+    sel = t > STOP - FIT
+    basis = np.column_stack([np.sin(w * t), np.cos(w * t), np.ones_like(t)])[sel]
+    c, *_ = np.linalg.lstsq(basis, theta[sel], rcond=None)
+    late = theta[t > STOP - LAST]
+    return period, depth, moment, math.hypot(c[0], c[1]), 0.5 * (late.max() - late.min())
+
+
+@functools.lru_cache(maxsize=None)
+def rolling_tank(depth):
+    return RollingTank(TANK["length"], depth, TANK["breadth"], pivot=TANK["pivot"])
 
 
 def linear(period, depth, moment, ship):
-    tank = RollingTank(TANK["length"], depth, TANK["breadth"], pivot=TANK["pivot"]) if depth > 0 else None
+    tank = rolling_tank(depth) if depth > 0 else None
     return ship_roll_amplitude(2 * math.pi / period, wave_moment=moment, tank=tank, **ship)
 
 
@@ -69,16 +83,16 @@ def main():
     os.makedirs(os.path.join(ROOT, "docs"), exist_ok=True)
     with open(os.path.join(ROOT, "docs", "anti-roll.csv"), "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["wave_period_s", "fill_depth_m", "wave_moment_Nm", "roll_amplitude_rad",
-                    "linear_theory_rad"])
-        for p, d, m, a in results:
-            w.writerow([p, d, m, a, linear(p, d, m, ship)])
+        w.writerow(["wave_period_s", "fill_depth_m", "wave_moment_Nm", "roll_at_wave_frequency_rad",
+                    "roll_half_peak_to_peak_rad", "linear_theory_rad"])
+        for p, d, m, a, pp in results:
+            w.writerow([p, d, m, a, pp, linear(p, d, m, ship)])
 
     fig, ax = plt.subplots(figsize=(9, 5.5))
     fine = np.linspace(0.85, 2.7, 400)
     colours = {}
     for name, depth, moment in CASES:
-        pts = [(p, a) for p, d, m, a in results if d == depth and m == moment]
+        pts = [(p, a) for p, d, m, a, _ in results if d == depth and m == moment]
         style = "o-" if moment == 2.0 else "s:"
         line, = ax.plot([p for p, _ in pts], [math.degrees(a) / moment for _, a in pts], style,
                         color=colours.get(depth), label=f"MPS, {name}", ms=4)
@@ -92,14 +106,14 @@ def main():
     ax.set_ylim(0, 2.2)
     ax.text(1.31, 2.1, "ship roll period", fontsize=8, color="0.4")
     ax.set_xlabel("wave period [s]")
-    ax.set_ylabel("roll amplitude / wave moment [deg / (N m)]")
+    ax.set_ylabel("roll at the wave frequency / wave moment [deg / (N m)]")
     ax.set_title("ShipRoll + MpsTank: roll response with and without the anti-roll tank", fontsize=10)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(os.path.join(ROOT, "docs", "anti-roll.png"), dpi=110)
     for name, depth, moment in CASES:
-        pts = [(p, a) for p, d, m, a in results if d == depth and m == moment]
+        pts = [(p, a) for p, d, m, a, _ in results if d == depth and m == moment]
         peak = max(pts, key=lambda x: x[1])
         notch = min((x for x in pts if 1.2 <= x[0] <= 1.4), key=lambda x: x[1])
         lin_peak = max(fine, key=lambda p: linear(p, depth, moment, ship))

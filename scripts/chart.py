@@ -30,10 +30,11 @@ CASES = {
     "dam-break-front": "dam-break front RMS error vs Martin & Moyce",
     "pressure-noise": "pressure noise (high-pass RMS / amplitude)",
 }
-VARIANTS = ["standard", "standard+mixed-source", "standard+shifting", "standard+symmetric-gradient", "improved"]
+VARIANTS = ["standard", "standard+mixed-source", "standard+shifting", "standard+symmetric-gradient", "improved",
+            "improved-courant-0.5"]
 SPACINGS = [0.02, 0.014, 0.01]
 MARKERS = {"standard": "s", "standard+mixed-source": "^", "standard+shifting": "v",
-           "standard+symmetric-gradient": "D", "improved": "o"}
+           "standard+symmetric-gradient": "D", "improved": "o", "improved-courant-0.5": "P"}
 
 
 def run(case, variant, spacing):

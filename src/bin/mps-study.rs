@@ -45,7 +45,7 @@ fn main() {
         .and_then(|s| s.parse().ok())
         .filter(|s: &f64| *s > 0.0)
         .unwrap_or_else(|| fail("--spacing <metres> is required"));
-    match validation::run(case, variant.options, spacing) {
+    match validation::run(case, &variant, spacing) {
         Ok(r) => println!(
             "{},{},{spacing},{:.6e},{:.4},{:.4},{:.3},{},{},\"{}\"",
             case.name(),

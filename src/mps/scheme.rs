@@ -97,11 +97,17 @@ pub mod collision {
     pub const RESTITUTION: f64 = 0.2;
 }
 
-/// Acceleration limit of the sub-step, dt <= ACCELERATION_DT sqrt(l0 / a) with a = g plus the
-/// tank's acceleration. Measured on the calm tank: at 0.14 sqrt(l0/g) particles next to the walls
-/// start to climb and the pressure breaks into oscillation for both schemes; at 0.03 the tank
-/// stays calm for both (l0 = 0.01 m, 2 s).
+/// Acceleration limit of the sub-step at the default Courant number, dt <= ACCELERATION_DT
+/// sqrt(l0 / a) with a = g plus the tank's acceleration. Measured on the calm tank: at
+/// 0.14 sqrt(l0/g) particles next to the walls start to climb and the pressure breaks into
+/// oscillation for both schemes; at 0.03 the tank stays calm for both (l0 = 0.01 m, 2 s).
 pub const ACCELERATION_DT: f64 = 0.03;
+
+/// The Courant number at which ACCELERATION_DT holds as is. The user's Courant number scales
+/// both limits, so that `solver.courant` is the one knob of the sub-step: below this value
+/// smaller and safer steps, above it larger and faster ones, until the scheme breaks (the
+/// stability map, scripts/stability, shows where).
+pub const REFERENCE_COURANT: f64 = 0.2;
 
 /// Effective radius over spacing for all operators (one neighbour list, 12 lattice neighbours).
 pub const RE_OVER_L0: f64 = 2.1;

@@ -353,7 +353,8 @@ impl Solver {
     }
 
     /// Sub-step limit: the Courant number (velocity relative to the tank), the acceleration
-    /// limit, viscosity, the compression limit of density-source schemes, and max_dt.
+    /// limit (scaled by the Courant number against its reference value), viscosity, the
+    /// compression limit of density-source schemes, and max_dt.
     pub fn stable_dt(&self) -> f64 {
         let l0 = self.scene.spacing;
         let u = self
@@ -368,7 +369,8 @@ impl Solver {
         }
         let a = &self.kinematics.acceleration;
         let accel = self.scene.gravity + a.x.hypot(a.z) + a.theta.abs() * self.scene.tank_length;
-        dt = dt.min(scheme::ACCELERATION_DT * (l0 / accel).sqrt());
+        let scale = self.settings.courant / scheme::REFERENCE_COURANT;
+        dt = dt.min(scale * scheme::ACCELERATION_DT * (l0 / accel).sqrt());
         dt.min(self.settings.max_dt)
     }
 

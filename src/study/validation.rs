@@ -9,45 +9,52 @@ use crate::mps::{SceneConfig, SchemeOptions, Solver, SolverSettings, TankMotion,
 use std::f64::consts::PI;
 use std::time::Instant;
 
-/// A named scheme: the two shipped ones and each improvement switched on alone.
+/// A named scheme: the two shipped ones, each improvement switched on alone, and the improved
+/// scheme at a larger Courant number (fewer, longer sub-steps).
 #[derive(Clone, Debug)]
 pub struct Variant {
     pub name: &'static str,
     pub options: SchemeOptions,
+    pub courant: f64,
 }
 
 pub fn variants() -> Vec<Variant> {
     let standard = SchemeOptions::standard();
     let improved = SchemeOptions::improved();
+    let courant = SolverSettings::default().courant;
+    let v = |name, options| Variant {
+        name,
+        options,
+        courant,
+    };
     vec![
-        Variant {
-            name: "standard",
-            options: standard,
-        },
-        Variant {
-            name: "standard+mixed-source",
-            options: SchemeOptions {
+        v("standard", standard),
+        v(
+            "standard+mixed-source",
+            SchemeOptions {
                 source: improved.source,
                 ..standard
             },
-        },
-        Variant {
-            name: "standard+shifting",
-            options: SchemeOptions {
+        ),
+        v(
+            "standard+shifting",
+            SchemeOptions {
                 shifting: improved.shifting,
                 ..standard
             },
-        },
-        Variant {
-            name: "standard+symmetric-gradient",
-            options: SchemeOptions {
+        ),
+        v(
+            "standard+symmetric-gradient",
+            SchemeOptions {
                 gradient: GradientModel::Symmetric,
                 ..standard
             },
-        },
+        ),
+        v("improved", improved),
         Variant {
-            name: "improved",
+            name: "improved-courant-0.5",
             options: improved,
+            courant: 0.5,
         },
     ]
 }
@@ -134,13 +141,18 @@ fn sloshing_omega(scene: &SceneConfig) -> f64 {
     (scene.gravity * k * (k * scene.fluid_depth).tanh()).sqrt()
 }
 
-/// Runs `case` with `options` at spacing `l0`. Errors (a solver failure) are returned as text.
-pub fn run(case: Case, options: SchemeOptions, l0: f64) -> Result<CaseResult, String> {
+/// Runs `case` with `variant` at spacing `l0`. Errors (a solver failure) are returned as text.
+pub fn run(case: Case, variant: &Variant, l0: f64) -> Result<CaseResult, String> {
+    let settings = SolverSettings {
+        scheme: variant.options,
+        courant: variant.courant,
+        ..Default::default()
+    };
     match case {
-        Case::Hydrostatic => hydrostatic(options, l0),
-        Case::SloshingPeriod => sloshing_period(options, l0),
-        Case::DamBreakFront => dam_break_front(options, l0),
-        Case::PressureNoise => pressure_noise(options, l0),
+        Case::Hydrostatic => hydrostatic(settings, l0),
+        Case::SloshingPeriod => sloshing_period(settings, l0),
+        Case::DamBreakFront => dam_break_front(settings, l0),
+        Case::PressureNoise => pressure_noise(settings, l0),
     }
 }
 
@@ -162,11 +174,7 @@ fn timed_run(
     Ok(start.elapsed().as_secs_f64())
 }
 
-fn solver_for(scene: SceneConfig, options: SchemeOptions) -> Result<Solver, String> {
-    let settings = SolverSettings {
-        scheme: options,
-        ..Default::default()
-    };
+fn solver_for(scene: SceneConfig, settings: SolverSettings) -> Result<Solver, String> {
     Solver::new(scene, settings).map_err(|e| e.to_string())
 }
 
@@ -187,14 +195,14 @@ fn result(
     }
 }
 
-fn hydrostatic(options: SchemeOptions, l0: f64) -> Result<CaseResult, String> {
+fn hydrostatic(settings: SolverSettings, l0: f64) -> Result<CaseResult, String> {
     let (h, sensors) = (0.4, [0.05, 0.1, 0.2]);
     let scene = SceneConfig {
         sensors: sensors.iter().map(|&z| Vec2::new(0.0, z)).collect(),
         ..tank(1.0, h, l0)
     };
     let rho_g = scene.density * scene.gravity;
-    let mut solver = solver_for(scene, options)?;
+    let mut solver = solver_for(scene, settings)?;
     let mut history = vec![Vec::new(); sensors.len()];
     let wall = timed_run(&mut solver, &AtRest, 0.01, 2.0, |t, s| {
         if t > 1.5 + 1e-9 {
@@ -254,7 +262,7 @@ impl TankMotion for ResonantBurst {
     }
 }
 
-fn sloshing_period(options: SchemeOptions, l0: f64) -> Result<CaseResult, String> {
+fn sloshing_period(settings: SolverSettings, l0: f64) -> Result<CaseResult, String> {
     let (l, h) = (0.5, 0.25);
     let scene = SceneConfig {
         gauges: vec![0.05, l - 0.05],
@@ -267,7 +275,7 @@ fn sloshing_period(options: SchemeOptions, l0: f64) -> Result<CaseResult, String
         omega: 2.0 * PI / exact,
         duration: burst,
     };
-    let mut solver = solver_for(scene, options)?;
+    let mut solver = solver_for(scene, settings)?;
     let (mut ts, mut eta) = (Vec::new(), Vec::new());
     let end = burst + 3.0 * exact;
     let wall = timed_run(&mut solver, &motion, 0.01, end, |t, s| {
@@ -288,13 +296,13 @@ fn sloshing_period(options: SchemeOptions, l0: f64) -> Result<CaseResult, String
     ))
 }
 
-fn dam_break_front(options: SchemeOptions, l0: f64) -> Result<CaseResult, String> {
+fn dam_break_front(settings: SolverSettings, l0: f64) -> Result<CaseResult, String> {
     let a = 0.2;
     let scene = martin_moyce::scene(a, l0);
     let g = scene.gravity;
     let end = martin_moyce::front_duration(a, g);
     let experiment = martin_moyce::read_reference("martin_moyce_1952.csv")?;
-    let mut solver = solver_for(scene, options)?;
+    let mut solver = solver_for(scene, settings)?;
     let mut front = Vec::new();
     let wall = timed_run(&mut solver, &AtRest, 0.004, end, |t, s| {
         let (f, _) = martin_moyce::front_and_height(&s.fluid_positions_tank_frame(), t, a, l0, g);
@@ -310,7 +318,7 @@ fn dam_break_front(options: SchemeOptions, l0: f64) -> Result<CaseResult, String
     ))
 }
 
-fn pressure_noise(options: SchemeOptions, l0: f64) -> Result<CaseResult, String> {
+fn pressure_noise(settings: SolverSettings, l0: f64) -> Result<CaseResult, String> {
     let scene = SceneConfig {
         sensors: vec![Vec2::new(0.0, 0.1)],
         tank_breadth: 0.1,
@@ -322,7 +330,7 @@ fn pressure_noise(options: SchemeOptions, l0: f64) -> Result<CaseResult, String>
         ramp: 1.0,
     };
     let (dt, end, from) = (0.005, 6.0, 2.0);
-    let mut solver = solver_for(scene, options)?;
+    let mut solver = solver_for(scene, settings)?;
     let mut p = Vec::new();
     let wall = timed_run(&mut solver, &motion, dt, end, |t, s| {
         if t > from - 0.06 {
