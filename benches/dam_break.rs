@@ -4,7 +4,8 @@
 //!
 //! `cargo bench --bench dam_break`; MPS_BENCH_SECONDS shortens the simulated time,
 //! MPS_BENCH_SPACINGS picks the spacings (comma-separated), MPS_BENCH_SCHEMES one scheme
-//! (standard or improved), MPS_BENCH_PRECONDITIONER the PCG preconditioner (ic or amg).
+//! (standard or improved), MPS_BENCH_PRECONDITIONER the PCG preconditioner (ic or amg),
+//! MPS_BENCH_COURANT the Courant number (default 0.2, the solver's default).
 
 use mps_tank::mps::kinematics::AtRest;
 use mps_tank::mps::pressure::pcg::Preconditioner;
@@ -25,8 +26,12 @@ fn main() {
         Ok("improved") => vec![PressureScheme::Improved],
         _ => vec![PressureScheme::Improved, PressureScheme::Standard],
     };
+    let courant: f64 = std::env::var("MPS_BENCH_COURANT")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(SolverSettings::default().courant);
     println!(
-        "dam break 1 m x 2 m column, 4 m tank, {seconds} s simulated, {} threads",
+        "dam break 1 m x 2 m column, 4 m tank, {seconds} s simulated, Courant {courant}, {} threads",
         rayon::current_num_threads()
     );
     println!(
@@ -49,6 +54,7 @@ fn main() {
             };
             let mut settings = SolverSettings {
                 scheme: SchemeOptions::of(scheme),
+                courant,
                 ..Default::default()
             };
             match std::env::var("MPS_BENCH_PRECONDITIONER").as_deref() {

@@ -78,6 +78,17 @@ SCENES = {
 
 
 def run(job):
+    """One run; never raises (an exception from a worker would take the pool down)."""
+    try:
+        return run_checked(job)
+    except Exception as e:  # noqa: BLE001 - reported as a data point, and as a bug below
+        scene, scheme, courant = job
+        return dict(scene=scene, scheme=scheme, courant=courant, result="GARBAGE",
+                    failure=f"host-side exception {type(e).__name__}", status="", message=str(e),
+                    time_s="", min_pair="", max_courant_seen="")
+
+
+def run_checked(job):
     scene, scheme, courant = job
     params, motion, duration = SCENES[scene]
     messages = []
@@ -138,7 +149,8 @@ def run(job):
         outcome["max_courant_seen"] = max(outcome["max_courant_seen"], cmax)
     if outcome["result"] == "survived" and outcome["min_pair"] < CLUSTER_LIMIT:
         outcome.update(result="clustered", failure=f"pairs at {outcome['min_pair']:.2f} l0")
-    fmu.terminate()
+    if outcome["status"] == "OK":
+        fmu.terminate()  # not allowed in the Error state (FMI 2.0 state machine): free only
     fmu.freeInstance()
     return outcome
 

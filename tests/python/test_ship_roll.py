@@ -163,3 +163,36 @@ def test_a_master_that_retries_steps_gets_the_same_answer():
         return out
 
     assert run(retry=True) == run(retry=False)
+
+
+def _ensemble_member(args):
+    import sys
+
+    sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
+    from step_convergence import response_amplitude
+
+    step, member = args
+    return step, response_amplitude(step, member, stop=12.0, fit_from=5.0)
+
+
+def test_coupled_response_is_step_independent_within_the_noise_floor():
+    """Ship + tuned tank at T = 1.5 s (scripts/step_convergence.py has the full study): the roll
+    response at the wave frequency for 40 ms and 5 ms communication steps. The particle model is
+    chaotic (a 1e-4 change of the wave moment changes a run by several per cent), so each step
+    size is an ensemble of three runs that differ only by such a change; the two ensemble means
+    must agree within three standard errors of their difference plus 1e-4 rad/(N m) (2 %, so
+    that an ensemble that happens to agree closely does not make the test flaky) and within
+    15 %, i.e. the coupling error of a 40 ms step is below the model's own noise floor."""
+    from multiprocessing import Pool
+
+    jobs = [(h, m) for h in (0.04, 0.005) for m in range(3)]
+    with Pool(2) as pool:
+        results = pool.map(_ensemble_member, jobs)
+    coarse = np.array([a for h, a in results if h == 0.04])
+    fine = np.array([a for h, a in results if h == 0.005])
+    se = math.sqrt(coarse.var(ddof=1) / len(coarse) + fine.var(ddof=1) / len(fine))
+    diff = coarse.mean() - fine.mean()
+    print(f"roll per wave moment: 40 ms {coarse.mean():.5f} +- {coarse.std(ddof=1):.5f}, "
+          f"5 ms {fine.mean():.5f} +- {fine.std(ddof=1):.5f} rad/(N m); difference {diff:+.5f} "
+          f"({diff / fine.mean():+.1%}), standard error {se:.5f}")
+    assert abs(diff) < 3 * se + 1e-4 and abs(diff) < 0.15 * fine.mean(), (coarse, fine)
