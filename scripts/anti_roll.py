@@ -4,7 +4,12 @@ sloshing period is 1.32 s at 0.3 m), against the linear theory of scripts/linear
 tuned tank also runs at a quarter of the wave moment, to see the particle model approach the
 linear theory as the motion gets small. Writes docs/anti-roll.csv and docs/anti-roll.png.
 
-    .venv/bin/python scripts/anti_roll.py        (about 15 minutes on 2 cores)
+    .venv/bin/python scripts/anti_roll.py            (about 15 minutes on 2 cores)
+    .venv/bin/python scripts/anti_roll.py --replot   (redraw from docs/anti-roll.csv)
+
+The particle model's own sloshing damping (free decay of the tuned tank after a resonant burst,
+fitted; numerical dissipation at this resolution) is measured too, and the linear theory is drawn
+once more with that modal damping, to separate what damping explains from what it does not.
 
 Each point is a 25 s coupled run (fmpy master of examples/ship_roll.py, 10 ms steps, l0 = 0.02 m).
 Two amplitudes are kept: the response at the wave frequency (least-squares fit of sin/cos over the
@@ -12,6 +17,7 @@ last 15 s; what linear theory predicts, and what the chart shows, per unit wave 
 linear curve serves both wave moments) and half the peak-to-peak roll over the last 5 s (which
 also contains the roll that the particle model's pressure noise drives at the ship's resonance).
 """
+import argparse
 import csv
 import functools
 import math
@@ -28,8 +34,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 sys.path.insert(0, os.path.join(ROOT, "examples"))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
-from fmpy import read_model_description  # noqa: E402
-from linear_tank import RollingTank, ship_roll_amplitude  # noqa: E402
+from fmpy import extract, read_model_description  # noqa: E402
+from fmpy.fmi2 import FMU2Slave  # noqa: E402
+from linear_tank import RollingTank, ship_roll_amplitude, sloshing_frequency  # noqa: E402
 from ship_roll import couple  # noqa: E402
 
 PERIODS = [0.9, 1.0, 1.05, 1.1, 1.15, 1.2, 1.25, 1.3, 1.35, 1.4, 1.5, 1.6, 1.7, 1.8, 1.9, 2.0, 2.2, 2.4, 2.6]
@@ -62,31 +69,95 @@ def amplitude(job):
 
 
 @functools.lru_cache(maxsize=None)
-def rolling_tank(depth):
-    return RollingTank(TANK["length"], depth, TANK["breadth"], pivot=TANK["pivot"])
+def rolling_tank(depth, damping_ratio=0.0):
+    return RollingTank(TANK["length"], depth, TANK["breadth"], pivot=TANK["pivot"], damping_ratio=damping_ratio)
 
 
-def linear(period, depth, moment, ship):
-    tank = rolling_tank(depth) if depth > 0 else None
+def linear(period, depth, moment, ship, damping_ratio=0.0):
+    tank = rolling_tank(depth, damping_ratio) if depth > 0 else None
     return ship_roll_amplitude(2 * math.pi / period, wave_moment=moment, tank=tank, **ship)
 
 
+def sloshing_damping(depth=0.3, spacing=0.02, amplitude=0.004, step=0.01):
+    """Damping ratio of the particle model's first sloshing mode: a resonant sway burst of three
+    periods (sin^2 envelope), then the free decay of the end-gauge difference over six periods,
+    fitted with exp(-d t)(A cos wt + B sin wt) + C; returns (zeta = d / w, fitted period)."""
+    path = os.path.join(ROOT, "target", "fmu", "MpsTank.fmu")
+    md = read_model_description(path)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(path), modelIdentifier="MpsTank", instanceName="decay")
+    fmu.instantiate()
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.setReal([vr["fluid.depth"], vr["particle.spacing"], vr["gauge[1].x"], vr["gauge[2].x"]],
+                [depth, spacing, 0.05, TANK["length"] - 0.05])
+    fmu.exitInitializationMode()
+    sigma = sloshing_frequency(TANK["length"], depth)
+    period = 2 * math.pi / sigma
+    burst = 3 * period
+    ts, eta = [], []
+    for n in range(int((burst + 6 * period) / step)):
+        t = (n + 1) * step
+        x = v = a = 0.0
+        if t < burst:
+            q = math.pi / burst
+            e, de, dde = 0.5 * (1 - math.cos(2 * q * t)), q * math.sin(2 * q * t), 2 * q * q * math.cos(2 * q * t)
+            sn, cs = math.sin(sigma * t), math.cos(sigma * t)
+            x = amplitude * sn * e
+            v = amplitude * (sigma * cs * e + sn * de)
+            a = amplitude * (-sigma * sigma * sn * e + 2 * sigma * cs * de + sn * dde)
+        fmu.setReal([vr["motion.x"]], [x])
+        fmu.setRealInputDerivatives([vr["motion.x"]] * 2, [1, 2], [v, a])
+        fmu.doStep(currentCommunicationPoint=n * step, communicationStepSize=step)
+        if t > burst:
+            g1, g2 = fmu.getReal([vr["gauge[1].elevation"], vr["gauge[2].elevation"]])
+            ts.append(t - burst)
+            eta.append(g1 - g2)
+    fmu.terminate()
+    fmu.freeInstance()
+    ts, eta = np.array(ts), np.array(eta)
+    best = (np.inf, period, 0.0)
+    for per in np.linspace(0.8 * period, 1.2 * period, 161):
+        w = 2 * math.pi / per
+        for d in np.linspace(0.0, 2.0, 161):
+            e = np.exp(-d * ts)
+            basis = np.column_stack([e * np.cos(w * ts), e * np.sin(w * ts), np.ones_like(ts)])
+            c, *_ = np.linalg.lstsq(basis, eta, rcond=None)
+            r = float(np.sum((basis @ c - eta) ** 2))
+            if r < best[0]:
+                best = (r, per, d)
+    _, per, d = best
+    return d / (2 * math.pi / per), per
+
+
 def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--replot", action="store_true", help="redraw from docs/anti-roll.csv without the sweep")
+    args = ap.parse_args()
     ship = ship_parameters()
-    jobs = [(p, d, m) for _, d, m in CASES for p in PERIODS]
-    with Pool(2) as pool:
-        results = []
-        for k, r in enumerate(pool.imap(amplitude, jobs)):
-            results.append(r)
-            print(f"\r{k + 1}/{len(jobs)} runs", end="", flush=True)
-    print()
-    os.makedirs(os.path.join(ROOT, "docs"), exist_ok=True)
-    with open(os.path.join(ROOT, "docs", "anti-roll.csv"), "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["wave_period_s", "fill_depth_m", "wave_moment_Nm", "roll_at_wave_frequency_rad",
-                    "roll_half_peak_to_peak_rad", "linear_theory_rad"])
-        for p, d, m, a, pp in results:
-            w.writerow([p, d, m, a, pp, linear(p, d, m, ship)])
+    csv_path = os.path.join(ROOT, "docs", "anti-roll.csv")
+    if args.replot:
+        with open(csv_path) as f:
+            results = [(float(r["wave_period_s"]), float(r["fill_depth_m"]), float(r["wave_moment_Nm"]),
+                        float(r["roll_at_wave_frequency_rad"]), float(r["roll_half_peak_to_peak_rad"]))
+                       for r in csv.DictReader(f)]
+    else:
+        jobs = [(p, d, m) for _, d, m in CASES for p in PERIODS]
+        with Pool(2) as pool:
+            results = []
+            for k, r in enumerate(pool.imap(amplitude, jobs)):
+                results.append(r)
+                print(f"\r{k + 1}/{len(jobs)} runs", end="", flush=True)
+        print()
+        os.makedirs(os.path.join(ROOT, "docs"), exist_ok=True)
+        with open(csv_path, "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["wave_period_s", "fill_depth_m", "wave_moment_Nm", "roll_at_wave_frequency_rad",
+                        "roll_half_peak_to_peak_rad", "linear_theory_rad"])
+            for p, d, m, a, pp in results:
+                w.writerow([p, d, m, a, pp, linear(p, d, m, ship)])
+    zeta, slosh_period = sloshing_damping()
+    print(f"particle model's first sloshing mode at 0.3 m: period {slosh_period:.4f} s, damping ratio {zeta:.4f}")
 
     fig, ax = plt.subplots(figsize=(9, 5.5))
     fine = np.linspace(0.85, 2.7, 400)
@@ -102,6 +173,9 @@ def main():
             continue
         lin = [math.degrees(linear(p, depth, 1.0, ship)) for p in fine]
         ax.plot(fine, lin, "--", lw=1, color=colours[depth], label=f"linear theory, {name.split(' (')[0]}")
+    damped = [math.degrees(linear(p, 0.3, 1.0, ship, zeta)) for p in fine]
+    ax.plot(fine, damped, "-.", lw=1, color=colours[0.3],
+            label=f"linear theory, 0.3 m, sloshing damping {zeta:.3f} (the particle model's, measured)")
     ax.axvline(1.3, color="0.7", ls="--", lw=1)
     ax.set_ylim(0, 2.2)
     ax.text(1.31, 2.1, "ship roll period", fontsize=8, color="0.4")
@@ -117,6 +191,11 @@ def main():
         peak = max(pts, key=lambda x: x[1])
         notch = min((x for x in pts if 1.2 <= x[0] <= 1.4), key=lambda x: x[1])
         lin_peak = max(fine, key=lambda p: linear(p, depth, moment, ship))
+        if depth == 0.3:
+            lin_d = [(p, linear(p, depth, moment, ship, zeta)) for p, _ in pts]
+            worst = max(zip(pts, lin_d), key=lambda x: abs(x[0][1] / x[1][1] - 1))
+            print(f"{name:>20}: against damped linear theory, largest departure "
+                  f"{100 * (worst[0][1] / worst[1][1] - 1):+.0f} % at T = {worst[0][0]} s")
         print(f"{name:>20}: largest roll {math.degrees(peak[1]):.2f} deg at T = {peak[0]} s "
               f"(linear {math.degrees(linear(lin_peak, depth, moment, ship)):.2f} deg at {lin_peak:.2f} s); "
               f"at 1.3 s {math.degrees(dict(pts)[1.3]):.2f} deg (linear "
