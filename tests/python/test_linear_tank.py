@@ -75,8 +75,10 @@ def forced_roll_moment(omega, amplitude, stop=8.0, step=0.01, ramp=2.0):
 
 def test_forced_roll_moment_follows_linear_theory():
     """1 degree of roll at l0 = 0.02 m, below, near and above the first sloshing frequency
-    (4.76 rad/s). Measured: -1.3 %, -5.8 %, -7.1 % at 2, 3, 8 rad/s (and -0.8 % at 3 rad/s with
-    l0 = 0.01 m, too slow for the suite). Held to 10 %."""
+    (4.76 rad/s). Measured: -1.3 %, -5.8 %, -7.2 % at 2, 3, 8 rad/s (and -0.8 % at 3 rad/s with
+    l0 = 0.01 m, too slow for the suite). The particle model is chaotic: the same runs with the
+    step start times computed as (k + 1) h - h instead of k h gave -6.5 %, -7.4 %, -2.9 %, so
+    the scatter is a few per cent. Held to 10 %."""
     theory = RollingTank(L, H, B)
     for omega in (2.0, 3.0, 8.0):
         mps = forced_roll_moment(omega, math.radians(1.0))
