@@ -79,6 +79,8 @@ def main():
                 yerr=[math.degrees(s) for _, _, s, _ in rows], fmt="s-", capsize=4, color="C0",
                 label="ensemble mean +- 1 std")
     ax.set_xscale("log")
+    ax.set_xticks([h * 1000 for h in STEPS], [f"{h * 1000:g}" for h in STEPS])
+    ax.minorticks_off()
     ax.set_xlabel("communication step [ms]")
     ax.set_ylabel("roll amplitude / wave moment [deg / (N m)]")
     ax.set_title("Coupled ship + tuned tank (T = 1.5 s): communication-step study", fontsize=10)
