@@ -34,10 +34,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 sys.path.insert(0, os.path.join(ROOT, "examples"))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
-from fmpy import extract, read_model_description  # noqa: E402
-from fmpy.fmi2 import FMU2Slave  # noqa: E402
+from fmpy import read_model_description  # noqa: E402
 from linear_tank import RollingTank, ship_roll_amplitude, sloshing_frequency  # noqa: E402
-from ship_roll import couple  # noqa: E402
+from motions import burst  # noqa: E402
+from ship_roll import couple, open_slave  # noqa: E402
 
 PERIODS = [0.9, 1.0, 1.05, 1.1, 1.15, 1.2, 1.25, 1.3, 1.35, 1.4, 1.5, 1.6, 1.7, 1.8, 1.9, 2.0, 2.2, 2.4, 2.6]
 # (label, fill depth m, wave moment N m)
@@ -82,36 +82,22 @@ def sloshing_damping(depth=0.3, spacing=0.02, amplitude=0.004, step=0.01):
     """Damping ratio of the particle model's first sloshing mode: a resonant sway burst of three
     periods (sin^2 envelope), then the free decay of the end-gauge difference over six periods,
     fitted with exp(-d t)(A cos wt + B sin wt) + C; returns (zeta = d / w, fitted period)."""
-    path = os.path.join(ROOT, "target", "fmu", "MpsTank.fmu")
-    md = read_model_description(path)
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(path), modelIdentifier="MpsTank", instanceName="decay")
-    fmu.instantiate()
-    fmu.setupExperiment(startTime=0.0)
-    fmu.enterInitializationMode()
-    fmu.setReal([vr["fluid.depth"], vr["particle.spacing"], vr["gauge[1].x"], vr["gauge[2].x"]],
-                [depth, spacing, 0.05, TANK["length"] - 0.05])
-    fmu.exitInitializationMode()
+    fmu, vr = open_slave("MpsTank", {"fluid.depth": depth, "particle.spacing": spacing, "gauge[1].x": 0.05,
+                                     "gauge[2].x": TANK["length"] - 0.05})
     sigma = sloshing_frequency(TANK["length"], depth)
     period = 2 * math.pi / sigma
-    burst = 3 * period
+    duration = 3 * period
+    sway = burst(amplitude, sigma, duration)
     ts, eta = [], []
-    for n in range(int((burst + 6 * period) / step)):
+    for n in range(int((duration + 6 * period) / step)):
         t = (n + 1) * step
-        x = v = a = 0.0
-        if t < burst:
-            q = math.pi / burst
-            e, de, dde = 0.5 * (1 - math.cos(2 * q * t)), q * math.sin(2 * q * t), 2 * q * q * math.cos(2 * q * t)
-            sn, cs = math.sin(sigma * t), math.cos(sigma * t)
-            x = amplitude * sn * e
-            v = amplitude * (sigma * cs * e + sn * de)
-            a = amplitude * (-sigma * sigma * sn * e + 2 * sigma * cs * de + sn * dde)
+        x, v, a = sway(t)
         fmu.setReal([vr["motion.x"]], [x])
         fmu.setRealInputDerivatives([vr["motion.x"]] * 2, [1, 2], [v, a])
         fmu.doStep(currentCommunicationPoint=n * step, communicationStepSize=step)
-        if t > burst:
+        if t > duration:
             g1, g2 = fmu.getReal([vr["gauge[1].elevation"], vr["gauge[2].elevation"]])
-            ts.append(t - burst)
+            ts.append(t - duration)
             eta.append(g1 - g2)
     fmu.terminate()
     fmu.freeInstance()

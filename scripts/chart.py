@@ -6,6 +6,7 @@ speed/accuracy table between its `speed-accuracy` markers.
     scripts/chart                 (about 30 minutes on 2 cores; runs one case at a time so the
                                    timings are not disturbed by each other)
     scripts/chart --spacings 0.02 --variants improved     (a subset)
+    scripts/chart --spacings 0.0125 --merge               (redo some rows, keep the others)
 
 Each run is `target/release/mps-study --case C --variant V --spacing L` (src/study/validation.rs
 says what each measure is).
@@ -21,6 +22,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.ticker import LogLocator, NullFormatter, ScalarFormatter  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 STUDY = os.path.join(ROOT, "target", "release", "mps-study")
@@ -31,10 +33,11 @@ CASES = {
     "pressure-noise": "pressure noise (high-pass RMS / amplitude)",
 }
 VARIANTS = ["standard", "standard+mixed-source", "standard+shifting", "standard+symmetric-gradient", "improved",
-            "improved-courant-0.5"]
-SPACINGS = [0.02, 0.014, 0.01]
+            "improved+symmetric-gradient", "improved-courant-0.5"]
+SPACINGS = [0.02, 0.0125, 0.01]  # each divides every tank dimension of the cases
 MARKERS = {"standard": "s", "standard+mixed-source": "^", "standard+shifting": "v",
-           "standard+symmetric-gradient": "D", "improved": "o", "improved-courant-0.5": "P"}
+           "standard+symmetric-gradient": "D", "improved": "o", "improved+symmetric-gradient": "X",
+           "improved-courant-0.5": "P"}
 
 
 def run(case, variant, spacing):
@@ -77,13 +80,19 @@ def plot(rows, path):
                     transform=ax.transAxes, fontsize=6, color="red")
         ax.set_xscale("log")
         ax.set_yscale("log")
+        for axis in (ax.xaxis, ax.yaxis):
+            axis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))
+            axis.set_major_formatter(ScalarFormatter())
+            axis.set_minor_formatter(NullFormatter())
         ax.set_title(title, fontsize=10)
         ax.set_xlabel("wall time per simulated second [s] (2 cores)")
         ax.set_ylabel("relative error")
         ax.grid(alpha=0.3, which="both")
-    axes.flat[0].legend(fontsize=7)
-    fig.suptitle("MpsTank: speed against accuracy (labels: particle spacing l0 in m)", fontsize=11)
-    fig.tight_layout()
+    handles, labels = axes.flat[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=4, fontsize=8)
+    fig.suptitle("MpsTank: speed against accuracy (labels: particle spacing l0 in m; lower left is better)",
+                 fontsize=11)
+    fig.tight_layout(rect=(0, 0.06, 1, 1))
     fig.savefig(path, dpi=110)
 
 
@@ -126,6 +135,8 @@ def main():
     ap.add_argument("--spacings", type=float, nargs="+", default=SPACINGS)
     ap.add_argument("--variants", nargs="+", default=VARIANTS)
     ap.add_argument("--cases", nargs="+", default=list(CASES))
+    ap.add_argument("--merge", action="store_true",
+                    help="keep the rows of docs/speed-accuracy.csv that this run does not redo")
     a = ap.parse_args()
     jobs = [(c, v, l0) for l0 in a.spacings for v in a.variants for c in a.cases]
     rows = []
@@ -135,13 +146,20 @@ def main():
         print(f"{k + 1}/{len(jobs)} {c:>16} {v:>28} l0={l0:<6} error {r['error']:>12} "
               f"wall/sim {r['wall_per_simulated_s']:>8} s  {r['detail']}", flush=True)
     os.makedirs(os.path.join(ROOT, "docs"), exist_ok=True)
-    with open(os.path.join(ROOT, "docs", "speed-accuracy.csv"), "w", newline="") as f:
+    csv_path = os.path.join(ROOT, "docs", "speed-accuracy.csv")
+    if a.merge and os.path.exists(csv_path):
+        redone = {(r["case"], r["variant"], float(r["spacing_m"])) for r in rows}
+        with open(csv_path) as f:
+            kept = [r for r in csv.DictReader(f) if (r["case"], r["variant"], float(r["spacing_m"])) not in redone
+                    and float(r["spacing_m"]) in SPACINGS]
+        rows = kept + rows
+    with open(csv_path, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
     plot(rows, os.path.join(ROOT, "docs", "speed-accuracy.png"))
-    full = set(a.spacings) == set(SPACINGS) and set(a.variants) == set(VARIANTS) and set(a.cases) == set(CASES)
-    if full:
+    have = {(r["case"], r["variant"], float(r["spacing_m"])) for r in rows}
+    if all((c, v, l0) in have for c in CASES for v in VARIANTS for l0 in SPACINGS):
         update_readme(readme_table(rows))
     for case in CASES:
         pts = [(float(r["wall_per_simulated_s"]), float(r["error"]), f"{r['variant']}@{r['spacing_m']}")

@@ -29,6 +29,9 @@ from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFr
                        fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+from motions import ramped_harmonic  # noqa: E402
+
 FMU = os.path.join(ROOT, "target", "fmu", "MpsTank.fmu")
 COURANT = [0.1, 0.2, 0.3, 0.5, 0.7, 1.0]
 SCHEMES = {"standard": 0, "improved": 1}
@@ -40,20 +43,6 @@ G = 9.81
 def sloshing_omega(length, depth):
     k = math.pi / length
     return math.sqrt(G * k * math.tanh(k * depth))
-
-
-def harmonic_sway(amplitude, omega, ramp=1.0):
-    """x = A r(t) sin(w t), r rising from 0 to 1 over `ramp` s; returns (x, v, a) at t."""
-    def motion(t):
-        if t < ramp:
-            q = math.pi / (2 * ramp)
-            r, dr, ddr = math.sin(q * t) ** 2, q * math.sin(2 * q * t), 2 * q * q * math.cos(2 * q * t)
-        else:
-            r, dr, ddr = 1.0, 0.0, 0.0
-        s, c = math.sin(omega * t), math.cos(omega * t)
-        return (amplitude * r * s, amplitude * (dr * s + r * omega * c),
-                amplitude * (ddr * s + 2 * dr * omega * c - r * omega * omega * s))
-    return motion
 
 
 def velocity_step(t0, speed):
@@ -69,10 +58,10 @@ def at_rest(_t):
 
 # name: (parameters, motion, duration). Tank 1 m x 0.6 m, l0 = 0.02 m unless stated.
 SCENES = {
-    "resonant sway, breaking": ({"fluid.depth": 0.3}, harmonic_sway(0.03, sloshing_omega(1.0, 0.3)), 6.0),
+    "resonant sway, breaking": ({"fluid.depth": 0.3}, ramped_harmonic(0.03, sloshing_omega(1.0, 0.3), 1.0), 6.0),
     "dam break, wall impact": ({"fluid.depth": 0.5, "fluid.column_length": 0.25}, at_rest, 1.5),
-    "high fill, roof impacts": ({"fluid.depth": 0.5}, harmonic_sway(0.02, sloshing_omega(1.0, 0.5)), 5.0),
-    "thin layer (3 particles)": ({"fluid.depth": 0.06}, harmonic_sway(0.02, sloshing_omega(1.0, 0.06)), 5.0),
+    "high fill, roof impacts": ({"fluid.depth": 0.5}, ramped_harmonic(0.02, sloshing_omega(1.0, 0.5), 1.0), 5.0),
+    "thin layer (3 particles)": ({"fluid.depth": 0.06}, ramped_harmonic(0.02, sloshing_omega(1.0, 0.06), 1.0), 5.0),
     "velocity step 1 m/s": ({"fluid.depth": 0.3}, velocity_step(0.5, 1.0), 1.5),
 }
 

@@ -9,8 +9,9 @@ use crate::mps::{SceneConfig, SchemeOptions, Solver, SolverSettings, TankMotion,
 use std::f64::consts::PI;
 use std::time::Instant;
 
-/// A named scheme: the two shipped ones, each improvement switched on alone, and the improved
-/// scheme at a larger Courant number (fewer, longer sub-steps).
+/// A named scheme: the two shipped ones, each improvement switched on alone, the improved
+/// scheme with the symmetric gradient added, and the improved scheme at a larger Courant number
+/// (fewer, longer sub-steps).
 #[derive(Clone, Debug)]
 pub struct Variant {
     pub name: &'static str,
@@ -51,6 +52,13 @@ pub fn variants() -> Vec<Variant> {
             },
         ),
         v("improved", improved),
+        v(
+            "improved+symmetric-gradient",
+            SchemeOptions {
+                gradient: GradientModel::Symmetric,
+                ..improved
+            },
+        ),
         Variant {
             name: "improved-courant-0.5",
             options: improved,
@@ -122,7 +130,9 @@ impl CaseResult {
     }
 }
 
-fn tank(l: f64, h: f64, l0: f64) -> SceneConfig {
+/// A closed tank of length l filled to depth h (height 2h, breadth 1 m, pivot at the bottom
+/// centre) with spacing l0, no sensors and no gauges.
+pub fn tank(l: f64, h: f64, l0: f64) -> SceneConfig {
     SceneConfig {
         tank_length: l,
         tank_height: 2.0 * h,

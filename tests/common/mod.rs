@@ -2,6 +2,7 @@
 #![allow(dead_code, unused_imports)]
 
 use mps_tank::mps::{PressureScheme, SceneConfig, SchemeOptions, Solver, SolverSettings, Vec2};
+use mps_tank::study::validation;
 
 pub fn settings(scheme: PressureScheme) -> SolverSettings {
     SolverSettings {
@@ -18,15 +19,8 @@ pub fn solver(scene: SceneConfig, scheme: PressureScheme) -> Solver {
 /// centre) with spacing l0, the given gauges and no sensors.
 pub fn tank(l: f64, h: f64, l0: f64, gauges: Vec<f64>) -> SceneConfig {
     SceneConfig {
-        tank_length: l,
-        tank_height: 2.0 * h,
-        tank_breadth: 1.0,
-        fluid_depth: h,
-        spacing: l0,
-        pivot: Vec2::new(l / 2.0, 0.0),
-        sensors: vec![],
         gauges,
-        ..Default::default()
+        ..validation::tank(l, h, l0)
     }
 }
 

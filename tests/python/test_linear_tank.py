@@ -5,14 +5,12 @@ import os
 import sys
 
 import numpy as np
-from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
-
 HERE = os.path.dirname(__file__)
 sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "examples"))
 from linear_tank import RollingTank, sloshing_frequency, static_moment_coefficient  # noqa: E402
-
-TANK = os.path.join(HERE, "..", "..", "target", "fmu", "MpsTank.fmu")
+from motions import ramped_harmonic  # noqa: E402
+from ship_roll import open_slave  # noqa: E402
 L, H, B = 1.0, 0.3, 0.1  # MpsTank's default tank, filled to its tuned depth
 
 
@@ -37,26 +35,12 @@ def forced_roll_moment(omega, amplitude, stop=8.0, step=0.01, ramp=2.0):
     `ramp` seconds (so the free sloshing mode is hardly excited), passing exact derivatives.
     Returns the moment amplitude per unit roll at omega (least squares over t > ramp + 0.5 s,
     with the first sloshing mode and a mean fitted alongside)."""
-    md = read_model_description(TANK)
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(TANK), modelIdentifier="MpsTank", instanceName="tank")
-    s.instantiate()
-    s.setupExperiment(startTime=0.0)
-    s.enterInitializationMode()
-    s.setReal([vr["fluid.depth"], vr["pivot.x"], vr["pivot.z"]], [H, L / 2, 0.0])
-    s.exitInitializationMode()
+    s, vr = open_slave("MpsTank", {"fluid.depth": H, "pivot.x": L / 2, "pivot.z": 0.0})
+    motion = ramped_harmonic(amplitude, omega, ramp)
     times, moments = [], []
     for k in range(int(round(stop / step))):
         t = k * step + step  # the end of the step; the step starts at k * step exactly
-        if t < ramp:
-            a = math.pi / (2 * ramp)
-            r, dr, ddr = math.sin(a * t) ** 2, a * math.sin(2 * a * t), 2 * a * a * math.cos(2 * a * t)
-        else:
-            r, dr, ddr = 1.0, 0.0, 0.0
-        sn, cs = math.sin(omega * t), math.cos(omega * t)
-        theta = amplitude * r * sn
-        rate = amplitude * (dr * sn + r * omega * cs)
-        accel = amplitude * (ddr * sn + 2 * dr * omega * cs - r * omega * omega * sn)
+        theta, rate, accel = motion(t)
         s.setReal([vr["motion.theta"]], [theta])
         s.setRealInputDerivatives([vr["motion.theta"]] * 2, [1, 2], [rate, accel])
         s.doStep(currentCommunicationPoint=k * step, communicationStepSize=step)
