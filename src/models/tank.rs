@@ -764,8 +764,6 @@ impl MpsTank {
                 m.gauge_elevation[(g - VR_GAUGE_OUT) as usize]
             }
             VR_MAX_COURANT => r.max_courant,
-            // Before the first step the particles sit on the lattice: pairs are l0 apart.
-            VR_MIN_PAIR if r.substeps == 0 => 1.0,
             VR_MIN_PAIR => r.min_pair_distance,
             _ => 0.0,
         }
