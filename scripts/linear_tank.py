@@ -64,6 +64,16 @@ class RollingTank:
         om_top = self.omega(xs, np.full_like(xs, depth))
         self.Om0 = np.sum(self.wx * om_top) / length
         self.Omn = 2.0 / length * cos_kx @ (self.wx * om_top)
+        # The wetted sides (left wall, right wall, bottom): nodes, weights times the lever
+        # (r - rp) x n (n the outward normal of the fluid), and the frequency-independent fields
+        # there (Omega, the mode shapes), computed once for every frequency asked later.
+        zq, xq = self.zq, self.xq
+        self.sides = []
+        for x, z, weight in [(np.zeros_like(zq), zq, self.wz * (zq - self.zp)),
+                             (np.full_like(zq, length), zq, self.wz * -(zq - self.zp)),
+                             (xq, np.zeros_like(xq), self.wx * -(xq - self.xp))]:
+            modes = np.cos(np.outer(self.k, x)) * np.cosh(np.outer(self.k, z)) / np.cosh(self.k * depth)[:, None]
+            self.sides.append((weight, x - self.xp, self.omega(x, z), modes))
 
     def omega(self, x, z):
         """Stokes-Joukowski potential of the rolling tank (per unit roll rate)."""
@@ -79,7 +89,7 @@ class RollingTank:
 
     def moment_coefficient(self, w):
         """H(w) = M / Theta, complex (real without damping)."""
-        L, h, g, rho = self.L, self.h, self.g, self.rho
+        h, g, rho = self.h, self.g, self.rho
         k, s2, sigma = self.k, self.sigma2, np.sqrt(self.sigma2)
         th = np.tanh(k * h)
         denom = s2 - w ** 2 + 2j * self.zeta * sigma * w
@@ -87,20 +97,12 @@ class RollingTank:
         rdot = -w ** 2 * beta / (k * th)                             # dR_n/dt per unit Theta
         r0dot = w ** 2 * self.Om0 - g * self.X0                      # uniform part of Phi_t
 
-        def phi_t(x, z):
-            modes = np.cos(np.outer(k, x)) * np.cosh(np.outer(k, z)) / np.cosh(k * h)[:, None]
-            return -w ** 2 * self.omega(x, z) + rdot @ modes + r0dot
-
-        def p_dyn(x, z):  # the part of p proportional to theta; rho g (h - z) is theta-free
-            return rho * (-g * (x - self.xp) - phi_t(x, z))
-
-        zq, wz, xq, wx = self.zq, self.wz, self.xq, self.wx
-        zero, full = np.zeros_like(zq), np.full_like(zq, L)
-        # (r - rp) x n with n the outward normal of the fluid (toward the wall).
-        left = np.sum(wz * (zq - self.zp) * p_dyn(zero, zq))
-        right = np.sum(wz * -(zq - self.zp) * p_dyn(full, zq))
-        bottom = np.sum(wx * -(xq - self.xp) * p_dyn(xq, np.zeros_like(xq)))
-        return self.b * (left + right + bottom)
+        total = 0.0
+        for weight, x_rel, omega, modes in self.sides:
+            phi_t = -w ** 2 * omega + rdot @ modes + r0dot
+            # The part of p proportional to theta; rho g (h - z) is theta-free.
+            total += np.sum(weight * (rho * (-g * x_rel - phi_t)))
+        return self.b * total
 
 
 def ship_roll_amplitude(w, inertia, damping, restoring, wave_moment, tank=None):
