@@ -12,6 +12,8 @@ use mps_tank::mps::pressure::pcg::Preconditioner;
 use mps_tank::mps::{PressureScheme, SceneConfig, SchemeOptions, Solver, SolverSettings, Vec2};
 use std::time::Instant;
 
+mod common;
+
 fn main() {
     let seconds: f64 = std::env::var("MPS_BENCH_SECONDS")
         .ok()
@@ -41,16 +43,8 @@ fn main() {
     for &l0 in &spacings {
         for &scheme in &schemes {
             let scene = SceneConfig {
-                tank_length: 4.0,
-                tank_height: 2.4,
-                tank_breadth: 1.0,
-                fluid_depth: 2.0,
-                column_length: 1.0,
-                spacing: l0,
-                pivot: Vec2::new(2.0, 0.0),
                 sensors: vec![Vec2::new(4.0, 0.1)],
-                gauges: vec![],
-                ..Default::default()
+                ..common::peers_dam_break(l0)
             };
             let mut settings = SolverSettings {
                 scheme: SchemeOptions::of(scheme),

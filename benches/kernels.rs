@@ -10,8 +10,10 @@ use mps_tank::mps::kinematics::AtRest;
 use mps_tank::mps::neighbours;
 use mps_tank::mps::operators::Operators;
 use mps_tank::mps::pressure::{self, pcg};
-use mps_tank::mps::{SceneConfig, Solver, SolverSettings, Vec2};
+use mps_tank::mps::{Solver, SolverSettings};
 use std::time::Instant;
+
+mod common;
 
 fn median_ms(reps: usize, mut f: impl FnMut()) -> f64 {
     let mut t: Vec<f64> = (0..reps)
@@ -38,18 +40,7 @@ fn main() {
         "AMG substep"
     );
     for l0 in [0.02, 0.01] {
-        let scene = SceneConfig {
-            tank_length: 4.0,
-            tank_height: 2.4,
-            tank_breadth: 1.0,
-            fluid_depth: 2.0,
-            column_length: 1.0,
-            spacing: l0,
-            pivot: Vec2::new(2.0, 0.0),
-            sensors: vec![],
-            gauges: vec![],
-            ..Default::default()
-        };
+        let scene = common::peers_dam_break(l0);
         let mut solver = Solver::new(scene, SolverSettings::default()).expect("scene");
         // Let the column start to move so the state is not the perfect lattice.
         solver.advance_to(0.05, &AtRest).expect("warm-up");

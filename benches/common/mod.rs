@@ -1,0 +1,19 @@
+//! The scene both benchmarks time: the peers' 2D dam break, a 1 m wide, 2 m high water column in
+//! a 4 m wide tank, with no sensors or gauges.
+
+use mps_tank::mps::{SceneConfig, Vec2};
+
+pub fn peers_dam_break(l0: f64) -> SceneConfig {
+    SceneConfig {
+        tank_length: 4.0,
+        tank_height: 2.4,
+        tank_breadth: 1.0,
+        fluid_depth: 2.0,
+        column_length: 1.0,
+        spacing: l0,
+        pivot: Vec2::new(2.0, 0.0),
+        sensors: vec![],
+        gauges: vec![],
+        ..Default::default()
+    }
+}
