@@ -23,7 +23,6 @@ import functools
 import math
 import os
 import sys
-from multiprocessing import Pool
 
 import matplotlib
 import numpy as np
@@ -38,6 +37,7 @@ from fmpy import read_model_description  # noqa: E402
 from linear_tank import RollingTank, ship_roll_amplitude, sloshing_frequency  # noqa: E402
 from motions import burst  # noqa: E402
 from ship_roll import couple, open_slave  # noqa: E402
+from sweep import parallel_map  # noqa: E402
 
 PERIODS = [0.9, 1.0, 1.05, 1.1, 1.15, 1.2, 1.25, 1.3, 1.35, 1.4, 1.5, 1.6, 1.7, 1.8, 1.9, 2.0, 2.2, 2.4, 2.6]
 # (label, fill depth m, wave moment N m)
@@ -128,13 +128,7 @@ def main():
                         float(r["roll_at_wave_frequency_rad"]), float(r["roll_half_peak_to_peak_rad"]))
                        for r in csv.DictReader(f)]
     else:
-        jobs = [(p, d, m) for _, d, m in CASES for p in PERIODS]
-        with Pool(2) as pool:
-            results = []
-            for k, r in enumerate(pool.imap(amplitude, jobs)):
-                results.append(r)
-                print(f"\r{k + 1}/{len(jobs)} runs", end="", flush=True)
-        print()
+        results = parallel_map(amplitude, [(p, d, m) for _, d, m in CASES for p in PERIODS])
         os.makedirs(os.path.join(ROOT, "docs"), exist_ok=True)
         with open(csv_path, "w", newline="") as f:
             w = csv.writer(f)

@@ -40,10 +40,9 @@ MARKERS = {"standard": "s", "standard+mixed-source": "^", "standard+shifting": "
            "improved-courant-0.5": "P"}
 
 
-def run(case, variant, spacing):
+def run(case, variant, spacing, header):
     r = subprocess.run([STUDY, "--case", case, "--variant", variant, "--spacing", str(spacing)],
                        capture_output=True, text=True)
-    header = subprocess.run([STUDY, "--header"], capture_output=True, text=True, check=True).stdout
     rows = list(csv.DictReader(io.StringIO(header + r.stdout)))
     if not rows:
         raise SystemExit(f"mps-study gave no row: {r.stderr}")
@@ -139,9 +138,10 @@ def main():
                     help="keep the rows of docs/speed-accuracy.csv that this run does not redo")
     a = ap.parse_args()
     jobs = [(c, v, l0) for l0 in a.spacings for v in a.variants for c in a.cases]
+    header = subprocess.run([STUDY, "--header"], capture_output=True, text=True, check=True).stdout
     rows = []
     for k, (c, v, l0) in enumerate(jobs):
-        r = run(c, v, l0)
+        r = run(c, v, l0, header)
         rows.append(r)
         print(f"{k + 1}/{len(jobs)} {c:>16} {v:>28} l0={l0:<6} error {r['error']:>12} "
               f"wall/sim {r['wall_per_simulated_s']:>8} s  {r['detail']}", flush=True)

@@ -15,7 +15,6 @@ import csv
 import math
 import os
 import sys
-from multiprocessing import Pool
 
 import matplotlib
 import numpy as np
@@ -25,7 +24,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 sys.path.insert(0, os.path.join(ROOT, "examples"))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
 from ship_roll import couple  # noqa: E402
+from sweep import parallel_map  # noqa: E402
 
 PERIOD, DEPTH, SPACING, M0 = 1.5, 0.3, 0.02, 2.0
 STEPS = [0.04, 0.02, 0.01, 0.005]
@@ -59,13 +60,7 @@ def summary(results):
 
 
 def main():
-    jobs = [(h, m) for h in STEPS for m in range(MEMBERS)]
-    with Pool(2) as pool:
-        results = []
-        for k, r in enumerate(pool.imap(job, jobs)):
-            results.append(r)
-            print(f"\r{k + 1}/{len(jobs)} runs", end="", flush=True)
-    print()
+    results = parallel_map(job, [(h, m) for h in STEPS for m in range(MEMBERS)])
     os.makedirs(os.path.join(ROOT, "docs"), exist_ok=True)
     with open(os.path.join(ROOT, "docs", "step-convergence.csv"), "w", newline="") as f:
         w = csv.writer(f)
