@@ -5,7 +5,9 @@ use super::martin_moyce;
 use super::signal::{fit_damped_period, mean};
 use crate::mps::kinematics::{AtRest, Harmonic};
 use crate::mps::scheme::GradientModel;
-use crate::mps::{SceneConfig, SchemeOptions, Solver, SolverSettings, TankMotion, TankPose, Vec2};
+use crate::mps::{
+    SceneConfig, SchemeOptions, Solver, SolverSettings, TankKinematics, TankMotion, TankPose, Vec2,
+};
 use std::f64::consts::PI;
 use std::time::Instant;
 
@@ -247,9 +249,9 @@ pub struct ResonantBurst {
 }
 
 impl TankMotion for ResonantBurst {
-    fn kinematics(&self, t: f64) -> crate::mps::TankKinematics {
+    fn kinematics(&self, t: f64) -> TankKinematics {
         if t >= self.duration {
-            return crate::mps::TankKinematics::default();
+            return TankKinematics::default();
         }
         let q = PI / self.duration;
         let (s, c) = (self.omega * t).sin_cos();
@@ -260,7 +262,7 @@ impl TankMotion for ResonantBurst {
             2.0 * q * q * (2.0 * q * t).cos(),
         );
         let a = self.amplitude;
-        crate::mps::TankKinematics {
+        TankKinematics {
             pose: TankPose::new(a * s * e, 0.0, 0.0),
             velocity: TankPose::new(a * (w * c * e + s * de), 0.0, 0.0),
             acceleration: TankPose::new(
