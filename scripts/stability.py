@@ -30,6 +30,7 @@ from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFr
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
+from linear_tank import G, sloshing_frequency  # noqa: E402
 from motions import ramped_harmonic  # noqa: E402
 
 FMU = os.path.join(ROOT, "target", "fmu", "MpsTank.fmu")
@@ -37,12 +38,6 @@ COURANT = [0.1, 0.2, 0.3, 0.5, 0.7, 1.0]
 SCHEMES = {"standard": 0, "improved": 1}
 CLUSTER_LIMIT = 0.3
 STEP = 0.01
-G = 9.81
-
-
-def sloshing_omega(length, depth):
-    k = math.pi / length
-    return math.sqrt(G * k * math.tanh(k * depth))
 
 
 def velocity_step(t0, speed):
@@ -58,10 +53,10 @@ def at_rest(_t):
 
 # name: (parameters, motion, duration). Tank 1 m x 0.6 m, l0 = 0.02 m unless stated.
 SCENES = {
-    "resonant sway, breaking": ({"fluid.depth": 0.3}, ramped_harmonic(0.03, sloshing_omega(1.0, 0.3), 1.0), 6.0),
+    "resonant sway, breaking": ({"fluid.depth": 0.3}, ramped_harmonic(0.03, sloshing_frequency(1.0, 0.3), 1.0), 6.0),
     "dam break, wall impact": ({"fluid.depth": 0.5, "fluid.column_length": 0.25}, at_rest, 1.5),
-    "high fill, roof impacts": ({"fluid.depth": 0.5}, ramped_harmonic(0.02, sloshing_omega(1.0, 0.5), 1.0), 5.0),
-    "thin layer (3 particles)": ({"fluid.depth": 0.06}, ramped_harmonic(0.02, sloshing_omega(1.0, 0.06), 1.0), 5.0),
+    "high fill, roof impacts": ({"fluid.depth": 0.5}, ramped_harmonic(0.02, sloshing_frequency(1.0, 0.5), 1.0), 5.0),
+    "thin layer (3 particles)": ({"fluid.depth": 0.06}, ramped_harmonic(0.02, sloshing_frequency(1.0, 0.06), 1.0), 5.0),
     "velocity step 1 m/s": ({"fluid.depth": 0.3}, velocity_step(0.5, 1.0), 1.5),
 }
 
