@@ -2,22 +2,28 @@
 //! preconditioner: one symmetric V-cycle (forward Gauss-Seidel before, backward after, dense
 //! Cholesky on the coarsest level), so the preconditioner is SPD.
 //!
-//! The particle Laplacian has ~13 entries a row; aggregates of a node and its strong neighbours
-//! coarsen by about 10 per level.
+//! The PPE changes every sub-step, so the set-up has to be cheap: flat strength lists, a
+//! one-pass smoothed prolongator and the Galerkin product R (A P) by [`Csr::mul`]. The
+//! hierarchy is immutable once built; the cycle's vectors live in an [`AmgWork`] of the caller,
+//! so one hierarchy can serve several solves (see `super::reuse`).
 
+use super::csr::Csr;
 use sprs::CsMat;
 
 /// Strength threshold: |a_ij| >= THETA sqrt(a_ii a_jj).
 const THETA: f64 = 0.08;
-/// Stop coarsening below this size and factor densely.
-const COARSEST: usize = 400;
+/// Stop coarsening below this size and factor densely (a dense solve costs n^2 per cycle).
+const COARSEST: usize = 200;
 const MAX_LEVELS: usize = 12;
+/// Jacobi weight of the prolongator smoothing.
+const OMEGA: f64 = 2.0 / 3.0;
 
 struct Level {
-    a: CsMat<f64>,
-    /// Prolongator (fine x coarse) and its transpose, both CSR.
-    p: CsMat<f64>,
-    r: CsMat<f64>,
+    a: Csr,
+    inv_diag: Vec<f64>,
+    /// Prolongator (fine x coarse) and restriction R = P^T.
+    p: Csr,
+    r: Csr,
 }
 
 pub struct Amg {
@@ -27,119 +33,118 @@ pub struct Amg {
     coarse_l: Vec<f64>,
 }
 
-fn diag(a: &CsMat<f64>) -> Vec<f64> {
-    let mut d = vec![0.0; a.rows()];
-    for (i, row) in a.outer_iterator().enumerate() {
-        d[i] = row.get(i).copied().unwrap_or(1.0);
-    }
-    d
+/// Right-hand side, iterate and residual of every level of one hierarchy (index = level; the
+/// coarsest last).
+pub struct AmgWork {
+    b: Vec<Vec<f64>>,
+    x: Vec<Vec<f64>>,
+    res: Vec<Vec<f64>>,
 }
 
 /// Aggregates of strongly connected nodes; returns the aggregate of each node and the count.
-fn aggregate(a: &CsMat<f64>) -> (Vec<usize>, usize) {
-    const NONE: usize = usize::MAX;
-    let n = a.rows();
-    let d = diag(a);
-    // Strong neighbours of every node, computed once.
-    let lists: Vec<Vec<usize>> = (0..n)
-        .map(|i| {
-            a.outer_view(i)
-                .map(|row| {
-                    row.iter()
-                        .filter(|&(j, &v)| j != i && v.abs() >= THETA * (d[i] * d[j]).abs().sqrt())
-                        .map(|(j, _)| j)
-                        .collect()
-                })
-                .unwrap_or_default()
-        })
-        .collect();
-    let strong = |i: usize| lists[i].iter().copied();
+fn aggregate(a: &Csr, diag: &[f64]) -> (Vec<u32>, usize) {
+    const NONE: u32 = u32::MAX;
+    let n = a.rows;
+    // Strong neighbours of every node, as a flat list.
+    let mut s_ptr = Vec::with_capacity(n + 1);
+    let mut s_col: Vec<u32> = Vec::with_capacity(a.nnz());
+    s_ptr.push(0usize);
+    for i in 0..n {
+        let (c, v) = a.row(i);
+        for (&j, &x) in c.iter().zip(v) {
+            let j = j as usize;
+            if j != i && x * x >= THETA * THETA * (diag[i] * diag[j]).abs() {
+                s_col.push(j as u32);
+            }
+        }
+        s_ptr.push(s_col.len());
+    }
+    let strong = |i: usize| &s_col[s_ptr[i]..s_ptr[i + 1]];
     let mut agg = vec![NONE; n];
-    let mut count = 0;
+    let mut count = 0u32;
     // 1: a node whose strong neighbours are all free seeds an aggregate with them.
     for i in 0..n {
-        if agg[i] == NONE && strong(i).all(|j| agg[j] == NONE) {
+        if agg[i] == NONE && strong(i).iter().all(|&j| agg[j as usize] == NONE) {
             agg[i] = count;
-            for j in strong(i) {
-                agg[j] = count;
+            for &j in strong(i) {
+                agg[j as usize] = count;
             }
             count += 1;
         }
     }
-    // 2: free nodes join a neighbouring aggregate.
+    // 2: free nodes join a neighbouring aggregate of phase 1.
     let phase1 = agg.clone();
     for (i, slot) in agg.iter_mut().enumerate() {
         if *slot == NONE
-            && let Some(j) = strong(i).find(|&j| phase1[j] != NONE)
+            && let Some(&j) = strong(i).iter().find(|&&j| phase1[j as usize] != NONE)
         {
-            *slot = phase1[j];
+            *slot = phase1[j as usize];
         }
     }
     // 3: what is left forms aggregates of its own.
     for i in 0..n {
         if agg[i] == NONE {
             agg[i] = count;
-            for j in strong(i) {
-                if agg[j] == NONE {
-                    agg[j] = count;
+            for &j in strong(i) {
+                if agg[j as usize] == NONE {
+                    agg[j as usize] = count;
                 }
             }
             count += 1;
         }
     }
-    (agg, count)
+    (agg, count as usize)
 }
 
 /// Smoothed prolongator P = (I - omega D^-1 A) P0 with P0 the piecewise-constant aggregates.
-fn prolongator(a: &CsMat<f64>, agg: &[usize], n_coarse: usize) -> CsMat<f64> {
-    let n = a.rows();
-    let d = diag(a);
-    let omega = 2.0 / 3.0;
-    let mut indptr = vec![0usize];
-    let mut indices = Vec::new();
-    let mut data = Vec::new();
-    let mut row: Vec<(usize, f64)> = Vec::with_capacity(32);
+fn prolongator(a: &Csr, inv_diag: &[f64], agg: &[u32], n_coarse: usize) -> Csr {
+    let n = a.rows;
+    let mut ptr = Vec::with_capacity(n + 1);
+    let mut col: Vec<u32> = Vec::with_capacity(a.nnz() / 2);
+    let mut val: Vec<f64> = Vec::with_capacity(a.nnz() / 2);
+    ptr.push(0);
+    // Position of each coarse column in the current row (dense marker).
+    let mut marker = vec![usize::MAX; n_coarse];
     for i in 0..n {
-        row.clear();
-        row.push((agg[i], 1.0));
-        if let Some(r) = a.outer_view(i) {
-            for (j, &v) in r.iter() {
-                let w = -omega * v / d[i];
-                row.push((agg[j], w));
+        let start = col.len();
+        let (c, v) = a.row(i);
+        let entries = std::iter::once((agg[i], 1.0)).chain(
+            c.iter()
+                .zip(v)
+                .map(|(&j, &x)| (agg[j as usize], -OMEGA * x * inv_diag[i])),
+        );
+        for (k, w) in entries {
+            let m = marker[k as usize];
+            if m == usize::MAX || m < start {
+                marker[k as usize] = col.len();
+                col.push(k);
+                val.push(w);
+            } else {
+                val[m] += w;
             }
         }
-        row.sort_unstable_by_key(|e| e.0);
-        let mut k = 0;
-        while k < row.len() {
-            let (c, mut s) = row[k];
-            k += 1;
-            while k < row.len() && row[k].0 == c {
-                s += row[k].1;
-                k += 1;
-            }
-            if s != 0.0 {
-                indices.push(c);
-                data.push(s);
-            }
-        }
-        indptr.push(indices.len());
+        ptr.push(col.len());
     }
-    CsMat::new((n, n_coarse), indptr, indices, data)
+    Csr {
+        rows: n,
+        cols: n_coarse,
+        ptr,
+        col,
+        val,
+    }
 }
 
-fn dense_cholesky(a: &CsMat<f64>) -> Vec<f64> {
-    let n = a.rows();
+fn dense_cholesky(a: &Csr) -> Vec<f64> {
+    let n = a.rows;
     let mut m = vec![0.0; n * n];
-    for (i, row) in a.outer_iterator().enumerate() {
-        for (j, &v) in row.iter() {
-            m[i * n + j] = v;
+    for i in 0..n {
+        let (c, v) = a.row(i);
+        for (&j, &x) in c.iter().zip(v) {
+            m[i * n + j as usize] += x;
         }
     }
     for j in 0..n {
-        let mut s = m[j * n + j];
-        for k in 0..j {
-            s -= m[j * n + k] * m[j * n + k];
-        }
+        let s = m[j * n + j] - m[j * n..j * n + j].iter().map(|v| v * v).sum::<f64>();
         let d = if s > 0.0 {
             s.sqrt()
         } else {
@@ -147,11 +152,9 @@ fn dense_cholesky(a: &CsMat<f64>) -> Vec<f64> {
         };
         m[j * n + j] = d;
         for i in j + 1..n {
-            let mut s = m[i * n + j];
-            for k in 0..j {
-                s -= m[i * n + k] * m[j * n + k];
-            }
-            m[i * n + j] = s / d;
+            let (row_i, row_j) = (&m[i * n..i * n + j], &m[j * n..j * n + j]);
+            let s: f64 = row_i.iter().zip(row_j).map(|(a, b)| a * b).sum();
+            m[i * n + j] = (m[i * n + j] - s) / d;
         }
     }
     m
@@ -160,58 +163,92 @@ fn dense_cholesky(a: &CsMat<f64>) -> Vec<f64> {
 impl Amg {
     pub fn new(a: &CsMat<f64>) -> Self {
         let mut levels = Vec::new();
-        let mut current = a.clone();
-        while current.rows() > COARSEST && levels.len() < MAX_LEVELS {
-            let (agg, nc) = aggregate(&current);
-            if nc * 10 > current.rows() * 9 {
+        let mut current = Csr::from_sprs(a);
+        while current.rows > COARSEST && levels.len() < MAX_LEVELS {
+            let diag = current.diagonal();
+            let (agg, nc) = aggregate(&current, &diag);
+            if nc * 10 > current.rows * 9 {
                 break; // not coarsening any more
             }
-            let p = prolongator(&current, &agg, nc);
-            let r: CsMat<f64> = p.transpose_view().to_csr();
-            let ap: CsMat<f64> = &current * &p;
-            let coarse: CsMat<f64> = &r * &ap;
-            levels.push(Level { a: current, p, r });
+            let inv_diag: Vec<f64> = diag.iter().map(|d| 1.0 / d).collect();
+            let p = prolongator(&current, &inv_diag, &agg, nc);
+            let r = p.transpose();
+            let coarse = r.mul(&current.mul(&p));
+            levels.push(Level {
+                a: current,
+                inv_diag,
+                p,
+                r,
+            });
             current = coarse;
         }
         let coarse_l = dense_cholesky(&current);
         Self {
             levels,
-            coarse_n: current.rows(),
+            coarse_n: current.rows,
             coarse_l,
         }
     }
 
-    /// z = M^-1 r by one V-cycle.
-    pub fn apply(&self, r: &[f64], z: &mut [f64]) {
-        self.cycle(0, r, z);
+    /// Unknowns of the finest level.
+    pub fn size(&self) -> usize {
+        self.levels.first().map_or(self.coarse_n, |l| l.a.rows)
     }
 
-    fn cycle(&self, l: usize, b: &[f64], x: &mut [f64]) {
-        if l == self.levels.len() {
-            self.coarse_solve(b, x);
-            return;
+    /// Work vectors for [`Amg::apply`].
+    pub fn workspace(&self) -> AmgWork {
+        let sizes: Vec<usize> = self
+            .levels
+            .iter()
+            .map(|l| l.a.rows)
+            .chain(std::iter::once(self.coarse_n))
+            .collect();
+        AmgWork {
+            b: sizes.iter().map(|&n| vec![0.0; n]).collect(),
+            x: sizes.iter().map(|&n| vec![0.0; n]).collect(),
+            res: sizes.iter().map(|&n| vec![0.0; n]).collect(),
         }
-        let lv = &self.levels[l];
-        x.iter_mut().for_each(|v| *v = 0.0);
-        gauss_seidel(&lv.a, b, x, false);
-        let res = residual(&lv.a, b, x);
-        let rc = mul(&lv.r, &res);
-        let mut xc = vec![0.0; rc.len()];
-        self.cycle(l + 1, &rc, &mut xc);
-        let corr = mul(&lv.p, &xc);
-        x.iter_mut().zip(&corr).for_each(|(x, c)| *x += c);
-        gauss_seidel(&lv.a, b, x, true);
     }
 
-    fn coarse_solve(&self, b: &[f64], x: &mut [f64]) {
+    /// z = M^-1 r by one V-cycle.
+    pub fn apply(&self, w: &mut AmgWork, r: &[f64], z: &mut [f64]) {
+        let depth = self.levels.len();
+        w.b[0].copy_from_slice(r);
+        // Down: pre-smooth from zero, restrict the residual.
+        for l in 0..depth {
+            let lv = &self.levels[l];
+            let (x, b, res) = (&mut w.x[l], &w.b[l], &mut w.res[l]);
+            x.iter_mut().for_each(|v| *v = 0.0);
+            gauss_seidel(&lv.a, &lv.inv_diag, b, x, false);
+            lv.a.residual(b, x, res);
+            let next = &mut w.b[l + 1];
+            lv.r.mul_vec(&w.res[l], next);
+        }
+        self.coarse_solve(w);
+        // Up: prolongate the correction, post-smooth backward (the adjoint of the pre-smoother).
+        for l in (0..depth).rev() {
+            let lv = &self.levels[l];
+            let (fine, coarse) = w.x.split_at_mut(l + 1);
+            let corr = &mut w.res[l];
+            lv.p.mul_vec(&coarse[0], corr);
+            let x = &mut fine[l];
+            x.iter_mut().zip(corr.iter()).for_each(|(x, c)| *x += c);
+            gauss_seidel(&lv.a, &lv.inv_diag, &w.b[l], x, true);
+        }
+        z.copy_from_slice(&w.x[0]);
+    }
+
+    fn coarse_solve(&self, w: &mut AmgWork) {
         let n = self.coarse_n;
         let l = &self.coarse_l;
+        let (b, x) = (&w.b[self.levels.len()], &mut w.x[self.levels.len()]);
         for i in 0..n {
-            let mut s = b[i];
-            for k in 0..i {
-                s -= l[i * n + k] * x[k];
-            }
-            x[i] = s / l[i * n + i];
+            let s: f64 = l[i * n..i * n + i]
+                .iter()
+                .zip(&x[..i])
+                .map(|(a, x)| a * x)
+                .sum();
+            x[i] = (b[i] - s) / l[i * n + i];
         }
         for i in (0..n).rev() {
             let mut s = x[i];
@@ -223,39 +260,16 @@ impl Amg {
     }
 }
 
-fn mul(a: &CsMat<f64>, x: &[f64]) -> Vec<f64> {
-    let (ip, ix, v) = (a.indptr(), a.indices(), a.data());
-    let ip = ip.raw_storage();
-    (0..a.rows())
-        .map(|i| (ip[i]..ip[i + 1]).map(|k| v[k] * x[ix[k]]).sum())
-        .collect()
-}
-
-fn residual(a: &CsMat<f64>, b: &[f64], x: &[f64]) -> Vec<f64> {
-    let ax = mul(a, x);
-    b.iter().zip(&ax).map(|(b, ax)| b - ax).collect()
-}
-
 /// One Gauss-Seidel sweep, forward or backward (the pair makes the V-cycle symmetric).
-fn gauss_seidel(a: &CsMat<f64>, b: &[f64], x: &mut [f64], backward: bool) {
-    let (ip, ix, v) = (a.indptr(), a.indices(), a.data());
-    let ip = ip.raw_storage();
-    let n = a.rows();
+fn gauss_seidel(a: &Csr, inv_diag: &[f64], b: &[f64], x: &mut [f64], backward: bool) {
     let mut sweep = |i: usize| {
-        let (mut s, mut d) = (b[i], 1.0);
-        for k in ip[i]..ip[i + 1] {
-            let j = ix[k];
-            if j == i {
-                d = v[k];
-            } else {
-                s -= v[k] * x[j];
-            }
-        }
-        x[i] = s / d;
+        let (c, v) = a.row(i);
+        let ax: f64 = c.iter().zip(v).map(|(&j, a)| a * x[j as usize]).sum();
+        x[i] += (b[i] - ax) * inv_diag[i];
     };
     if backward {
-        (0..n).rev().for_each(&mut sweep);
+        (0..a.rows).rev().for_each(&mut sweep);
     } else {
-        (0..n).for_each(&mut sweep);
+        (0..a.rows).for_each(&mut sweep);
     }
 }

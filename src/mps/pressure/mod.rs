@@ -6,6 +6,7 @@
 //! with Dirichlet p = 0 at surface particles (their columns drop out). Symmetric positive definite.
 
 pub mod amg;
+pub mod csr;
 pub mod pcg;
 
 use super::kernel::weight;

@@ -178,7 +178,7 @@ impl IncompleteCholesky {
 enum Precond {
     Jacobi(Vec<f64>),
     Ic(IncompleteCholesky),
-    Amg(super::amg::Amg),
+    Amg(super::amg::Amg, super::amg::AmgWork),
 }
 
 impl Precond {
@@ -194,28 +194,33 @@ impl Precond {
                 Precond::Jacobi(inv)
             }
             Preconditioner::IncompleteCholesky => Precond::Ic(IncompleteCholesky::factor(a)),
-            Preconditioner::Multigrid => Precond::Amg(super::amg::Amg::new(a)),
-            Preconditioner::Auto if a.rows() >= MULTIGRID_MIN => {
-                Precond::Amg(super::amg::Amg::new(a))
-            }
+            Preconditioner::Multigrid => Self::multigrid(a),
+            Preconditioner::Auto if a.rows() >= MULTIGRID_MIN => Self::multigrid(a),
             Preconditioner::Auto => Precond::Ic(IncompleteCholesky::factor(a)),
         }
     }
 
-    fn apply(&self, r: &[f64], z: &mut [f64]) {
+    fn multigrid(a: &CsMat<f64>) -> Self {
+        let amg = super::amg::Amg::new(a);
+        let work = amg.workspace();
+        Precond::Amg(amg, work)
+    }
+
+    fn apply(&mut self, r: &[f64], z: &mut [f64]) {
         match self {
             Precond::Jacobi(inv) => z
                 .iter_mut()
                 .zip(r)
                 .zip(inv)
-                .for_each(|((z, r), d)| *z = r * d),
+                .for_each(|((z, r), d)| *z = r * *d),
             Precond::Ic(ic) => ic.apply(r, z),
-            Precond::Amg(amg) => amg.apply(r, z),
+            Precond::Amg(amg, work) => amg.apply(work, r, z),
         }
     }
 }
 
-/// Solves A x = b from the initial guess in `x`.
+/// Solves A x = b from the initial guess in `x`, building the preconditioner `kind` (only if
+/// the initial guess does not already meet the tolerance).
 pub fn solve(
     a: &CsMat<f64>,
     b: &[f64],
@@ -223,6 +228,22 @@ pub fn solve(
     tolerance: f64,
     max_iterations: usize,
     kind: Preconditioner,
+) -> SolveReport {
+    let mut m: Option<Precond> = None;
+    solve_with(a, b, x, tolerance, max_iterations, |r, z| {
+        m.get_or_insert_with(|| Precond::new(a, kind)).apply(r, z)
+    })
+}
+
+/// Solves A x = b from the initial guess in `x` with the SPD preconditioner z = M^-1 r given
+/// as a function.
+pub fn solve_with(
+    a: &CsMat<f64>,
+    b: &[f64],
+    x: &mut [f64],
+    tolerance: f64,
+    max_iterations: usize,
+    mut precondition: impl FnMut(&[f64], &mut [f64]),
 ) -> SolveReport {
     let n = b.len();
     let b_norm = parallel::dot(b, b).sqrt();
@@ -246,9 +267,8 @@ pub fn solve(
             converged: true,
         };
     }
-    let m = Precond::new(a, kind);
     let mut z = vec![0.0; n];
-    m.apply(&r, &mut z);
+    precondition(&r, &mut z);
     let mut p = z.clone();
     let mut q = vec![0.0; n];
     let mut rz = parallel::dot(&r, &z);
@@ -273,7 +293,7 @@ pub fn solve(
                 converged: true,
             };
         }
-        m.apply(&r, &mut z);
+        precondition(&r, &mut z);
         let rz_new = parallel::dot(&r, &z);
         let beta = rz_new / rz;
         rz = rz_new;
