@@ -8,6 +8,7 @@
 use mps_tank::mps::kernel::LatticeConstants;
 use mps_tank::mps::kinematics::AtRest;
 use mps_tank::mps::neighbours;
+use mps_tank::mps::neighbours::Pairs;
 use mps_tank::mps::operators::Operators;
 use mps_tank::mps::pressure::{self, pcg};
 use mps_tank::mps::{Solver, SolverSettings};
@@ -52,9 +53,9 @@ fn main() {
             std::hint::black_box(neighbours::build(&p.position, n_active, radius));
         });
         let list = neighbours::build(&p.position, n_active, radius);
+        let pairs = Pairs::build(&p.position, &list, lattice.re);
         let ops = Operators {
-            position: &p.position,
-            neighbours: &list,
+            pairs: &pairs,
             lattice,
             n_pressure: n_active,
         };

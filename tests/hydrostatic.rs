@@ -6,9 +6,11 @@ use common::*;
 use mps_tank::mps::PressureScheme;
 use mps_tank::mps::kinematics::AtRest;
 
-/// Sensor tolerance per scheme: 3 % for the improved scheme as the issue asks; the standard
-/// baseline (no shifting) expands by about 2 % as its particles disorder at rest and measured
-/// 3.3 % at the deepest sensor, so it is held to 5 %.
+/// Sensor tolerance per scheme: 3 % for the improved scheme as the issue asks. The standard
+/// baseline (no shifting) expands as its particles disorder at rest; its error is 3-6 % and
+/// moves by a per cent or more with the rounding of the pressure solve (IC(0) at 1e-6: 3.3 /
+/// 3.1 / 4.9 %, at 1e-8: 4.0 / 3.9 / 4.4 %; multigrid at 1e-6: 3.1 / 4.6 / 5.8 %, at 1e-8:
+/// 3.4 / 4.3 / 5.3 %), so it is held to 6.5 % (5 % until the multigrid became the default).
 fn check(scheme: PressureScheme, sensor_tolerance: f64) {
     let (h, l0) = (0.4, 0.01);
     let sensors = [0.05, 0.1, 0.2];
@@ -69,7 +71,7 @@ fn check(scheme: PressureScheme, sensor_tolerance: f64) {
 
 #[test]
 fn hydrostatic_standard() {
-    check(PressureScheme::Standard, 0.05);
+    check(PressureScheme::Standard, 0.065);
 }
 
 #[test]

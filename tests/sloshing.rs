@@ -1,58 +1,40 @@
-//! Linear sloshing: a small free oscillation of the first mode after a gentle sway pulse; its
-//! period against linear theory, omega^2 = g k tanh(k h), k = pi / L.
+//! Linear sloshing: small free oscillations of the first mode after gentle resonant sway bursts;
+//! the ensemble-mean period against linear theory, omega^2 = g k tanh(k h), k = pi / L. The
+//! measurement (signal, fit, ensemble) is `study::validation::sloshing_periods`, shared with
+//! the accuracy chart.
 
 mod common;
 use common::*;
 use mps_tank::mps::PressureScheme;
-use mps_tank::study::validation::ResonantBurst;
+use mps_tank::study::validation::{SloshingPeriods, sloshing_periods};
 
-fn period(scheme: PressureScheme) -> (f64, f64) {
-    let (l, h, l0) = (0.5, 0.25, 0.01);
-    let scene = tank(l, h, l0, vec![0.05, l - 0.05]);
-    let k = std::f64::consts::PI / l;
-    let exact = 2.0 * std::f64::consts::PI / (scene.gravity * k * (k * h).tanh()).sqrt();
-    let burst = 3.0 * exact;
-    let motion = ResonantBurst {
-        amplitude: 0.002,
-        omega: 2.0 * std::f64::consts::PI / exact,
-        duration: burst,
-    };
-    let mut s = solver(scene, scheme);
-    // Free oscillation after the burst, over three linear periods: the difference of two
-    // gauges near the end walls (a clean first-mode signal; the force carries pressure noise).
-    let (mut t, mut ts, mut eta) = (0.0, Vec::new(), Vec::new());
-    while t < burst + 3.0 * exact {
-        t += 0.01;
-        s.advance_to(t, &motion)
-            .unwrap_or_else(|e| panic!("{scheme:?}: {e}"));
-        if t > burst {
-            let g = s.measure().gauge_elevation;
-            ts.push(t);
-            eta.push(g[0] - g[1]);
-        }
-    }
-    let measured = fit_damped_period(&ts, &eta, exact);
-    (measured, exact)
+fn run(scheme: PressureScheme) -> SloshingPeriods {
+    let r = sloshing_periods(settings(scheme), 0.01).unwrap_or_else(|e| panic!("{scheme:?}: {e}"));
+    let each: Vec<String> = r
+        .periods
+        .iter()
+        .map(|p| format!("{:+.2} %", 100.0 * (p - r.exact) / r.exact))
+        .collect();
+    println!(
+        "{scheme:?}: mean period {:.4} s vs linear theory {:.4} s ({:+.2} %); runs {}",
+        r.mean(),
+        r.exact,
+        100.0 * r.mean_error(),
+        each.join(", ")
+    );
+    r
 }
 
 #[test]
 fn first_mode_period_improved() {
-    let (m, e) = period(PressureScheme::Improved);
-    println!(
-        "improved: period {m:.4} s vs linear theory {e:.4} s ({:+.2} %)",
-        100.0 * (m - e) / e
-    );
-    assert!((m - e).abs() / e < 0.03);
+    let r = run(PressureScheme::Improved);
+    assert!(r.mean_error().abs() < 0.03);
 }
 
 #[test]
 fn first_mode_period_standard() {
-    // The standard baseline measured +5.0 % at this resolution (25 layers); it is held to 6 %
-    // so that a regression shows, while the 3 % target applies to the improved scheme.
-    let (m, e) = period(PressureScheme::Standard);
-    println!(
-        "standard: period {m:.4} s vs linear theory {e:.4} s ({:+.2} %)",
-        100.0 * (m - e) / e
-    );
-    assert!((m - e).abs() / e < 0.06);
+    // The standard baseline measured about +5 % at this resolution (25 layers); it is held to
+    // 6 % so that a regression shows, while the 3 % target applies to the improved scheme.
+    let r = run(PressureScheme::Standard);
+    assert!(r.mean_error().abs() < 0.06);
 }

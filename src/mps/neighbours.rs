@@ -4,6 +4,7 @@
 //! particles move within the step.
 
 use super::Vec2;
+use super::kernel::weight;
 use rayon::prelude::*;
 
 /// Particles handled per parallel task when building lists.
@@ -83,17 +84,40 @@ impl CellGrid {
 ///
 /// Panics only if the particle count exceeds u32 (prevented by the scene's particle limit).
 pub fn build(pos: &[Vec2], n_query: usize, radius: f64) -> NeighbourList {
+    search(pos, n_query, radius, None).0
+}
+
+/// [`build`], and in the same pass the [`Pairs`] inside `re` (<= `radius`) at these positions:
+/// what `Pairs::build(pos, &list, re)` gives, bit for bit, without a second pass.
+pub fn build_with_pairs(
+    pos: &[Vec2],
+    n_query: usize,
+    radius: f64,
+    re: f64,
+) -> (NeighbourList, Pairs) {
+    let (list, pairs) = search(pos, n_query, radius, Some(re));
+    (list, pairs.unwrap_or_default())
+}
+
+fn search(
+    pos: &[Vec2],
+    n_query: usize,
+    radius: f64,
+    re: Option<f64>,
+) -> (NeighbourList, Option<Pairs>) {
     assert!(pos.len() < u32::MAX as usize);
     let grid = CellGrid::build(pos, radius);
     let r2 = radius * radius;
-    let chunks: Vec<(Vec<u32>, Vec<u32>)> = (0..n_query.div_ceil(CHUNK))
+    let chunks: Vec<(Vec<u32>, Vec<u32>, Option<PairChunk>)> = (0..n_query.div_ceil(CHUNK))
         .into_par_iter()
         .map(|c| {
             let range = c * CHUNK..((c + 1) * CHUNK).min(n_query);
             let mut counts = Vec::with_capacity(range.len());
             let mut index = Vec::with_capacity(range.len() * 24);
+            let mut pairs = re.map(|_| empty_chunk(range.len()));
             for i in range {
                 let before = index.len();
+                let pairs_before = pairs.as_ref().map_or(0, |c| c.1.len());
                 let p = pos[i];
                 let cx = (((p.x - grid.origin.x) * grid.inv_cell) as usize).min(grid.nx - 1);
                 let cy = (((p.y - grid.origin.y) * grid.inv_cell) as usize).min(grid.ny - 1);
@@ -103,28 +127,136 @@ pub fn build(pos: &[Vec2], n_query: usize, radius: f64) -> NeighbourList {
                     let (a, b) = (grid.cell_start[row + x0], grid.cell_start[row + x1 + 1]);
                     // Cells x0..=x1 of one row are contiguous in the sorted array.
                     for &j in &grid.sorted[a as usize..b as usize] {
-                        if j as usize != i && (pos[j as usize] - p).norm_squared() < r2 {
+                        let r_ij = pos[j as usize] - p;
+                        if j as usize != i && r_ij.norm_squared() < r2 {
                             index.push(j);
+                            if let (Some(chunk), Some(re)) = (pairs.as_mut(), re) {
+                                push_pair(chunk, j, r_ij, re);
+                            }
                         }
                     }
                 }
                 counts.push((index.len() - before) as u32);
+                if let Some(chunk) = pairs.as_mut() {
+                    let added = chunk.1.len() - pairs_before;
+                    chunk.0.push(added as u32);
+                }
             }
-            (counts, index)
+            (counts, index, pairs)
         })
         .collect();
-    let total: usize = chunks.iter().map(|(_, idx)| idx.len()).sum();
+    let total: usize = chunks.iter().map(|(_, idx, _)| idx.len()).sum();
     let mut start = Vec::with_capacity(n_query + 1);
     let mut index = Vec::with_capacity(total);
     start.push(0u32);
-    for (counts, idx) in chunks {
+    let mut pair_chunks = Vec::with_capacity(chunks.len());
+    for (counts, idx, pairs) in chunks {
         for c in counts {
             let last = *start.last().unwrap_or(&0);
             start.push(last + c);
         }
         index.extend_from_slice(&idx);
+        pair_chunks.extend(pairs);
     }
-    NeighbourList { start, index }
+    let pairs = re.map(|_| Pairs::concatenate(n_query, pair_chunks));
+    (NeighbourList { start, index }, pairs)
+}
+
+/// The neighbours inside re of every queried particle with their offset r_ij = x_j - x_i,
+/// distance and weight, computed once per configuration. A sub-step applies six operators to
+/// the same positions; the skin list has about twice as many candidates as re holds, so
+/// filtering and weighing them once instead of in every operator halves the pair work.
+#[derive(Clone, Debug, Default)]
+pub struct Pairs {
+    start: Vec<u32>,
+    index: Vec<u32>,
+    offset: Vec<Vec2>,
+    distance: Vec<f64>,
+    weight: Vec<f64>,
+}
+
+/// One chunk of [`Pairs`]: counts per particle, then the pair arrays.
+type PairChunk = (Vec<u32>, Vec<u32>, Vec<Vec2>, Vec<f64>, Vec<f64>);
+
+fn empty_chunk(particles: usize) -> PairChunk {
+    let cap = particles * 14;
+    (
+        Vec::with_capacity(particles),
+        Vec::with_capacity(cap),
+        Vec::with_capacity(cap),
+        Vec::with_capacity(cap),
+        Vec::with_capacity(cap),
+    )
+}
+
+#[inline]
+fn push_pair(chunk: &mut PairChunk, j: u32, r_ij: Vec2, re: f64) {
+    let r = r_ij.norm();
+    if r < re {
+        chunk.1.push(j);
+        chunk.2.push(r_ij);
+        chunk.3.push(r);
+        chunk.4.push(weight(r, re));
+    }
+}
+
+impl Pairs {
+    /// Pairs of the particles that `list` was built for, at `position`, inside `re`.
+    pub fn build(position: &[Vec2], list: &NeighbourList, re: f64) -> Self {
+        let n_query = list.start.len().saturating_sub(1);
+        let chunks: Vec<PairChunk> = (0..n_query.div_ceil(CHUNK))
+            .into_par_iter()
+            .map(|c| {
+                let range = c * CHUNK..((c + 1) * CHUNK).min(n_query);
+                let mut chunk = empty_chunk(range.len());
+                for i in range {
+                    let before = chunk.1.len();
+                    let pi = position[i];
+                    for &j in list.of(i) {
+                        push_pair(&mut chunk, j, position[j as usize] - pi, re);
+                    }
+                    chunk.0.push((chunk.1.len() - before) as u32);
+                }
+                chunk
+            })
+            .collect();
+        Self::concatenate(n_query, chunks)
+    }
+
+    fn concatenate(n_query: usize, chunks: Vec<PairChunk>) -> Self {
+        let total: usize = chunks.iter().map(|c| c.1.len()).sum();
+        let mut pairs = Pairs {
+            start: Vec::with_capacity(n_query + 1),
+            index: Vec::with_capacity(total),
+            offset: Vec::with_capacity(total),
+            distance: Vec::with_capacity(total),
+            weight: Vec::with_capacity(total),
+        };
+        pairs.start.push(0);
+        for (counts, index, offset, distance, weight) in chunks {
+            for c in counts {
+                let last = pairs.start[pairs.start.len() - 1];
+                pairs.start.push(last + c);
+            }
+            pairs.index.extend_from_slice(&index);
+            pairs.offset.extend_from_slice(&offset);
+            pairs.distance.extend_from_slice(&distance);
+            pairs.weight.extend_from_slice(&weight);
+        }
+        pairs
+    }
+
+    /// (j, r_ij, r, w) over the neighbours of i inside re, in neighbour-list order.
+    #[inline]
+    pub fn of(&self, i: usize) -> impl Iterator<Item = (usize, Vec2, f64, f64)> + '_ {
+        let range = self.start[i] as usize..self.start[i + 1] as usize;
+        self.index[range.clone()]
+            .iter()
+            .zip(&self.offset[range.clone()])
+            .zip(&self.distance[range.clone()])
+            .zip(&self.weight[range])
+            .map(|(((&j, &r_ij), &r), &w)| (j as usize, r_ij, r, w))
+    }
 }
 
 #[cfg(test)]

@@ -1,19 +1,20 @@
-//! MPS differential operators at one particle, over its neighbour list. Each is exact for the
-//! polynomial fields named in its test on the perfect lattice (constants from [`LatticeConstants`]).
+//! MPS differential operators at one particle, over its neighbours inside re. Each is exact for
+//! the polynomial fields named in its test on the perfect lattice (constants from
+//! [`LatticeConstants`]).
 //!
 //! Neighbours with index >= `n_pressure` (dummy particles) are skipped by the operators that use
 //! pressure; all other operators see every neighbour inside re.
 
-use super::kernel::{LatticeConstants, weight};
-use super::neighbours::NeighbourList;
+use super::kernel::LatticeConstants;
+use super::neighbours::Pairs;
 use super::{DIM, Vec2};
 use nalgebra::Matrix2;
 
-/// Everything an operator needs: positions, neighbour lists and the lattice constants.
+/// Everything an operator needs: the pairs of the current configuration and the lattice
+/// constants.
 #[derive(Clone, Copy)]
 pub struct Operators<'a> {
-    pub position: &'a [Vec2],
-    pub neighbours: &'a NeighbourList,
+    pub pairs: &'a Pairs,
     pub lattice: LatticeConstants,
     /// Particles `0..n_pressure` carry pressure (fluid and wall layer).
     pub n_pressure: usize,
@@ -22,15 +23,8 @@ pub struct Operators<'a> {
 impl Operators<'_> {
     /// Iterates (j, r_ij, r, w) over neighbours of i inside re.
     #[inline]
-    fn pairs(&self, i: usize) -> impl Iterator<Item = (usize, Vec2, f64, f64)> + '_ {
-        let pi = self.position[i];
-        let re = self.lattice.re;
-        self.neighbours.of(i).iter().filter_map(move |&j| {
-            let j = j as usize;
-            let r_ij = self.position[j] - pi;
-            let r = r_ij.norm();
-            (r < re).then(|| (j, r_ij, r, weight(r, re)))
-        })
+    pub fn pairs(&self, i: usize) -> impl Iterator<Item = (usize, Vec2, f64, f64)> + '_ {
+        self.pairs.of(i)
     }
 
     /// Particle number density n_i = sum_j w(r_ij).
@@ -153,6 +147,7 @@ impl Operators<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::mps::kernel::weight;
     use crate::mps::neighbours;
 
     /// A 15 x 15 lattice patch; the centre particle has a complete neighbourhood.
@@ -170,9 +165,9 @@ mod tests {
         let (pos, centre) = patch(l0);
         let lattice = LatticeConstants::for_lattice(2, l0, 2.1);
         let list = neighbours::build(&pos, pos.len(), lattice.re * 1.2);
+        let pairs = neighbours::Pairs::build(&pos, &list, lattice.re);
         let ops = Operators {
-            position: &pos,
-            neighbours: &list,
+            pairs: &pairs,
             lattice,
             n_pressure: pos.len(),
         };
@@ -235,15 +230,11 @@ mod tests {
             let p: Vec<f64> = pos.iter().map(|r| 2.0 * r.x).collect();
             let mut g = Vec2::zeros();
             let pmin_i = ops.pressure_minimum(c, &p);
-            for &j in ops.neighbours.of(c) {
-                let j = j as usize;
-                let r_ij = pos[j] - pos[c];
-                let r = r_ij.norm();
-                if r < ops.lattice.re {
-                    let w = weight(r, ops.lattice.re);
-                    let shift = pmin_i + ops.pressure_minimum(j, &p);
-                    g += r_ij * ((p[c] + p[j] - shift) * w / (r * r));
-                }
+            for (j, r_ij, r, w) in ops.pairs(c) {
+                assert_eq!(r_ij, pos[j] - pos[c]);
+                assert_eq!(w, weight(r, ops.lattice.re));
+                let shift = pmin_i + ops.pressure_minimum(j, &p);
+                g += r_ij * ((p[c] + p[j] - shift) * w / (r * r));
             }
             assert!(g.norm() < 1e-9);
         });
@@ -265,9 +256,9 @@ mod tests {
             .unwrap();
         let lattice = LatticeConstants::for_lattice(2, l0, 2.1);
         let list = neighbours::build(&keep, keep.len(), lattice.re * 1.2);
+        let pairs = neighbours::Pairs::build(&keep, &list, lattice.re);
         let ops = Operators {
-            position: &keep,
-            neighbours: &list,
+            pairs: &pairs,
             lattice,
             n_pressure: keep.len(),
         };

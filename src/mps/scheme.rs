@@ -37,7 +37,13 @@ pub enum SourceModel {
 pub struct SchemeOptions {
     pub gradient: GradientModel,
     pub source: SourceModel,
-    /// Particle shifting coefficient (Lind et al. 2012, adapted to MPS); 0 disables it.
+    /// Particle shifting coefficient A (Lind et al. 2012, adapted to MPS; 0 disables it): the
+    /// shift is -D grad C with D = A l0 |u - u_tank| dt, velocity-scaled after Skillen et al.
+    /// (2013). A constant D (0.05 l0^2, the previous choice) shifted slow flows as hard as fast
+    /// ones and shortened the first sloshing period by 3-5 % (ensemble of bursts, l0 = 0.01 m);
+    /// scaled with A = 8 the period is within 0.5 %, hydrostatics improve slightly (1.5 %
+    /// against 1.6 %) and the pressure noise of smooth sloshing rises from 12 to 16 %
+    /// (A = 2 and 4 measured too: hydrostatics 2.8 % and 2.2 %, noise 20 % at A = 4).
     pub shifting: f64,
     /// Fluid compressibility in the PPE diagonal [1/Pa] (textbook value for water 4.5e-10).
     pub compressibility: f64,
@@ -57,7 +63,7 @@ impl SchemeOptions {
         Self {
             gradient: GradientModel::Koshizuka,
             source: SourceModel::Mixed { relaxation: 0.05 },
-            shifting: 0.05,
+            shifting: 8.0,
             compressibility: 4.5e-10,
         }
     }

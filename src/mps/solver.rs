@@ -14,10 +14,11 @@
 use super::error::SolverError;
 use super::kernel::LatticeConstants;
 use super::kinematics::{TankKinematics, TankMotion};
-use super::neighbours::{self, NeighbourList};
+use super::neighbours::{self, NeighbourList, Pairs};
 use super::operators::Operators;
 use super::particles::Particles;
 use super::pressure::pcg::{self, Preconditioner};
+use super::pressure::reuse::FrozenMultigrid;
 use super::pressure::{self, NOT_UNKNOWN};
 use super::scene::{SceneConfig, SceneError, Wall};
 use super::scheme::{self, GradientModel, SchemeOptions, SourceModel};
@@ -93,6 +94,9 @@ pub struct Solver {
     pub(crate) last: AdvanceReport,
     /// Wall-layer particle indices that each sensor averages (a flush transducer).
     pub(crate) sensor_particles: Vec<Vec<u32>>,
+    /// The multigrid hierarchy kept across sub-steps (part of the state: it shapes the PCG
+    /// iterates, so a restored state needs it to continue bit for bit).
+    pub(crate) ppe_multigrid: Option<FrozenMultigrid>,
 }
 
 /// Result of a sub-step before it is committed.
@@ -111,6 +115,7 @@ struct SubstepResult {
     force: Vec2,
     /// Its moment about the pivot [N m].
     moment: f64,
+    ppe_multigrid: Option<FrozenMultigrid>,
 }
 
 enum SubstepFailure {
@@ -157,6 +162,7 @@ impl Solver {
             kinematics: TankKinematics::AT_REST,
             last: AdvanceReport::default(),
             sensor_particles,
+            ppe_multigrid: None,
         };
         let p = solver.sensor_pressures();
         solver.last.sensor_max = p.clone();
@@ -248,17 +254,19 @@ impl Solver {
             self.substeps_total,
             self.kinematics,
             self.last.clone(),
+            self.ppe_multigrid.clone(),
         );
         match self.advance_inner(t_end, motion) {
             Ok(()) => Ok(&self.last),
             Err(e) => {
-                let (p, d, t, s, k, l) = backup;
+                let (p, d, t, s, k, l, m) = backup;
                 self.particles = p;
                 self.density_number = d;
                 self.time = t;
                 self.substeps_total = s;
                 self.kinematics = k;
                 self.last = l;
+                self.ppe_multigrid = m;
                 Err(e)
             }
         }
@@ -317,6 +325,7 @@ impl Solver {
             self.particles.velocity = result.velocity;
             self.particles.pressure = result.pressure;
             self.density_number = result.density_number;
+            self.ppe_multigrid = result.ppe_multigrid;
             self.time = t_new;
             self.kinematics = kin;
             self.substeps_total += 1;
@@ -404,12 +413,20 @@ impl Solver {
         }
         let pivot = sc.pivot;
         let skin = self.skin() * l0;
-        let list: NeighbourList = neighbours::build(&p.position, n_a, self.lattice.re + skin);
+        // The viscous term needs the pairs at the start positions: found in the same pass.
+        let radius = self.lattice.re + skin;
+        let (list, pairs_now): (NeighbourList, Pairs) = if sc.viscosity > 0.0 {
+            neighbours::build_with_pairs(&p.position, n_a, radius, self.lattice.re)
+        } else {
+            (
+                neighbours::build(&p.position, n_a, radius),
+                Pairs::default(),
+            )
+        };
 
         // 1. Explicit prediction of fluid velocity (viscosity + gravity) at the start positions.
         let ops_now = Operators {
-            position: &p.position,
-            neighbours: &list,
+            pairs: &pairs_now,
             lattice: self.lattice,
             n_pressure: n_a,
         };
@@ -477,9 +494,9 @@ impl Solver {
         }
 
         // 3. Number density, surface, source.
+        let pairs = Pairs::build(&position, &list, self.lattice.re);
         let ops = Operators {
-            position: &position,
-            neighbours: &list,
+            pairs: &pairs,
             lattice: self.lattice,
             n_pressure: n_a,
         };
@@ -523,14 +540,48 @@ impl Solver {
             .iter()
             .map(|&i| p.pressure[i as usize])
             .collect();
-        let solve = pcg::solve(
-            &system.matrix,
-            &rhs,
-            &mut x,
+        let (tolerance, max_it) = (
             self.settings.ppe_tolerance,
             self.settings.ppe_max_iterations,
-            self.settings.preconditioner,
         );
+        let multigrid = matches!(
+            self.settings.preconditioner,
+            Preconditioner::Multigrid | Preconditioner::Auto
+        );
+        let (solve, ppe_multigrid) = if multigrid {
+            let start = x.clone();
+            let mut mg = match &self.ppe_multigrid {
+                Some(m) if !m.is_stale(n_a) => m.clone(),
+                _ => FrozenMultigrid::build(&system),
+            };
+            let mut solve = pcg::solve_with(
+                &system.matrix,
+                &rhs,
+                &mut x,
+                tolerance,
+                max_it,
+                mg.preconditioner(&system),
+            );
+            if !solve.converged && mg.uses > 0 {
+                // An old hierarchy may have drifted too far: one retry with a fresh one.
+                mg = FrozenMultigrid::build(&system);
+                x = start;
+                solve = pcg::solve_with(
+                    &system.matrix,
+                    &rhs,
+                    &mut x,
+                    tolerance,
+                    max_it,
+                    mg.preconditioner(&system),
+                );
+            }
+            mg.record(solve.iterations);
+            (solve, Some(mg))
+        } else {
+            let kind = self.settings.preconditioner;
+            let solve = pcg::solve(&system.matrix, &rhs, &mut x, tolerance, max_it, kind);
+            (solve, None)
+        };
         if !solve.converged {
             return Err(fatal(SolverError::PressureNotConverged {
                 iterations: solve.iterations,
@@ -559,8 +610,9 @@ impl Solver {
             .into_par_iter()
             .map(|i| grad(i) * (-dt / sc.density))
             .collect();
-        // 5. Particle shifting (Lind et al. 2012 in MPS form): interior particles move down the
-        //    gradient of particle concentration; particles at or next to the surface do not.
+        // 5. Particle shifting (Lind et al. 2012 in MPS form, velocity-scaled after Skillen et al.
+        //    2013): interior particles move down the gradient of particle concentration;
+        //    particles at or next to the surface do not.
         let shift: Vec<Vec2> = if opts.shifting > 0.0 {
             (0..n_f)
                 .into_par_iter()
@@ -574,15 +626,14 @@ impl Solver {
                         return Vec2::zeros();
                     }
                     let mut g = Vec2::zeros();
-                    let xi = position[i];
-                    for &j in list.of(i) {
-                        let r_ij = position[j as usize] - xi;
-                        let r = r_ij.norm();
-                        if r < self.lattice.re {
-                            g += r_ij * (super::kernel::weight(r, self.lattice.re) / (r * r));
-                        }
+                    for (_, r_ij, r, w) in ops.pairs(i) {
+                        g += r_ij * (w / (r * r));
                     }
-                    let d = g * (-(DIM as f64) / n0 * opts.shifting * l0 * l0);
+                    // Skillen et al. (2013): the diffusion coefficient scales with the distance
+                    // the particle travels in the step, so slow flows are hardly shifted.
+                    let u_rel = velocity[i] - kin_next.velocity_at_inertial(position[i], pivot);
+                    let coef = opts.shifting * l0 * u_rel.norm() * dt;
+                    let d = g * (-(DIM as f64) / n0 * coef);
                     let cap = 0.1 * l0;
                     if d.norm() > cap {
                         d * (cap / d.norm())
@@ -697,6 +748,7 @@ impl Solver {
             trapped: system.trapped,
             force: -f,
             moment: -m,
+            ppe_multigrid,
         })
     }
 

@@ -4,11 +4,14 @@
 
 use super::Vec2;
 use super::kinematics::{TankKinematics, TankPose};
+use super::pressure::reuse::{FrozenMultigrid, Source};
 use super::solver::{AdvanceReport, Solver};
+use sprs::CsMat;
 use std::fmt;
 
 const MAGIC: &[u8; 8] = b"MPSTANK1";
-const VERSION: u32 = 1;
+/// 2: the kept multigrid hierarchy's source matrix and counters follow the report.
+const VERSION: u32 = 2;
 
 /// Why bytes could not be restored.
 #[derive(Clone, Debug, PartialEq)]
@@ -35,6 +38,32 @@ impl Writer {
     fn f64s(&mut self, v: &[f64]) {
         self.u64(v.len() as u64);
         v.iter().for_each(|x| self.f64(*x));
+    }
+    fn u32s(&mut self, v: &[u32]) {
+        self.u64(v.len() as u64);
+        v.iter()
+            .for_each(|x| self.0.extend_from_slice(&x.to_le_bytes()));
+    }
+    fn usizes(&mut self, v: &[usize]) {
+        self.u64(v.len() as u64);
+        v.iter().for_each(|x| self.u64(*x as u64));
+    }
+    fn multigrid(&mut self, m: Option<&FrozenMultigrid>) {
+        let Some(m) = m else {
+            self.u64(0);
+            return;
+        };
+        self.u64(1);
+        self.u64(m.uses as u64);
+        self.u64(m.first_iterations as u64);
+        self.u64(m.last_iterations as u64);
+        let src = m.source();
+        self.u64(src.n_pressure as u64);
+        self.u32s(&src.particle_of);
+        let a = &src.matrix;
+        self.usizes(a.indptr().raw_storage());
+        self.usizes(a.indices());
+        self.f64s(a.data());
     }
     fn vecs(&mut self, v: &[Vec2]) {
         self.u64(v.len() as u64);
@@ -87,6 +116,62 @@ impl Reader<'_> {
     fn f64s(&mut self, expected: usize, what: &str) -> Result<Vec<f64>, StateError> {
         let n = self.len(expected, what)?;
         (0..n).map(|_| self.f64()).collect()
+    }
+    /// A length prefix that must not exceed `max` (guards allocations against bad bytes).
+    fn len_at_most(&mut self, max: usize, what: &str) -> Result<usize, StateError> {
+        let n = self.u64()? as usize;
+        if n > max {
+            return Err(StateError(format!("{what}: {n} entries, at most {max}")));
+        }
+        Ok(n)
+    }
+    fn multigrid(&mut self, n_pressure: usize) -> Result<Option<FrozenMultigrid>, StateError> {
+        if self.u64()? == 0 {
+            return Ok(None);
+        }
+        let bad = |what: &str| StateError(format!("multigrid {what}"));
+        let uses = u32::try_from(self.u64()?).map_err(|_| bad("use count"))?;
+        let first = self.u64()? as usize;
+        let last = self.u64()? as usize;
+        if self.u64()? as usize != n_pressure {
+            return Err(bad("belongs to another particle count"));
+        }
+        let n = self.len_at_most(n_pressure, "multigrid unknowns")?;
+        let particle_of = (0..n)
+            .map(|_| {
+                let b = self.take(4)?;
+                let i = u32::from_le_bytes(b.try_into().map_err(|_| bad("index"))?);
+                if i as usize >= n_pressure {
+                    return Err(bad("particle index out of range"));
+                }
+                Ok(i)
+            })
+            .collect::<Result<Vec<u32>, StateError>>()?;
+        let rest = self.bytes.len() - self.at;
+        let count = self.len_at_most(rest / 8, "multigrid row pointers")?;
+        let indptr = (0..count)
+            .map(|_| Ok(self.u64()? as usize))
+            .collect::<Result<Vec<usize>, StateError>>()?;
+        let rest = self.bytes.len() - self.at;
+        let count = self.len_at_most(rest / 8, "multigrid columns")?;
+        let indices = (0..count)
+            .map(|_| Ok(self.u64()? as usize))
+            .collect::<Result<Vec<usize>, StateError>>()?;
+        let rest = self.bytes.len() - self.at;
+        let count = self.len_at_most(rest / 8, "multigrid values")?;
+        let data = (0..count)
+            .map(|_| self.f64())
+            .collect::<Result<Vec<f64>, StateError>>()?;
+        let matrix = CsMat::try_new((n, n), indptr, indices, data)
+            .map_err(|e| StateError(format!("multigrid matrix: {}", e.3)))?;
+        let source = Source {
+            matrix,
+            particle_of,
+            n_pressure,
+        };
+        Ok(Some(FrozenMultigrid::from_source(
+            source, uses, first, last,
+        )))
     }
     fn vecs(&mut self, expected: usize, what: &str) -> Result<Vec<Vec2>, StateError> {
         let n = self.len(expected, what)?;
@@ -155,6 +240,7 @@ impl Solver {
         w.f64(l.moment);
         w.f64s(&l.sensor_max);
         w.f64s(&l.sensor_mean);
+        w.multigrid(self.ppe_multigrid.as_ref());
         w.0
     }
 
@@ -211,6 +297,7 @@ impl Solver {
         };
         last.sensor_max = r.f64s(ns, "sensor maxima")?;
         last.sensor_mean = r.f64s(ns, "sensor means")?;
+        let multigrid = r.multigrid(self.density_number.len())?;
         if r.at != bytes.len() {
             return Err(StateError("trailing bytes".into()));
         }
@@ -222,6 +309,7 @@ impl Solver {
         self.particles.pressure = pressure;
         self.density_number = density_number;
         self.last = last;
+        self.ppe_multigrid = multigrid;
         Ok(())
     }
 }

@@ -79,8 +79,9 @@ pub enum Case {
     /// Calm tank (1 m, 0.4 m deep): mean relative error of the wall pressure at three sensors
     /// against rho g (h - z), time mean over 1.5-2 s.
     Hydrostatic,
-    /// First sloshing mode (0.5 m tank, 0.25 m deep) after a resonant burst: relative error of
-    /// the fitted free-decay period against omega^2 = g k tanh(k h).
+    /// First sloshing mode (0.5 m tank, 0.25 m deep) after resonant bursts: relative error of
+    /// the ensemble-mean free-decay period against omega^2 = g k tanh(k h)
+    /// ([`sloshing_periods`]).
     SloshingPeriod,
     /// Dam break (a = 0.2 m): RMS relative error of the surge front against Martin & Moyce
     /// after the best time shift.
@@ -274,38 +275,97 @@ impl TankMotion for ResonantBurst {
     }
 }
 
-fn sloshing_period(settings: SolverSettings, l0: f64) -> Result<CaseResult, String> {
+/// Sway amplitudes of the resonant bursts of the sloshing-period ensemble [m].
+pub const SLOSHING_BURST_AMPLITUDES: [f64; 3] = [0.0046, 0.0050, 0.0054];
+
+/// First-mode periods of a sloshing ensemble against linear theory.
+#[derive(Clone, Debug)]
+pub struct SloshingPeriods {
+    /// Linear theory, 2 pi / sqrt(g k tanh(k h)) [s].
+    pub exact: f64,
+    /// Fitted period of each run [s].
+    pub periods: Vec<f64>,
+    pub simulated_s: f64,
+    pub wall_s: f64,
+    pub substeps: u64,
+    pub fluid_particles: usize,
+}
+
+impl SloshingPeriods {
+    pub fn mean(&self) -> f64 {
+        super::signal::mean(&self.periods)
+    }
+
+    /// Signed relative error of the ensemble mean.
+    pub fn mean_error(&self) -> f64 {
+        (self.mean() - self.exact) / self.exact
+    }
+}
+
+/// The first sloshing mode of a 0.5 m tank, 0.25 m deep: a resonant sway burst of three periods,
+/// then the free oscillation over three periods, fitted as a damped sine. The signal is the
+/// horizontal centre of mass of the fluid in the tank frame (about 0.4 x the wave amplitude for
+/// the first mode): it averages over every particle, where a surface gauge sees single
+/// particles. One run is not enough: the particle model's free oscillation varies from cycle to
+/// cycle, and runs that differ only in rounding (PPE tolerance, preconditioner) scatter by
+/// several per cent, so the measure is the mean of an ensemble of bursts of slightly different
+/// amplitude (waves of about 1.2 cm, ka = 0.08: linear).
+pub fn sloshing_periods(settings: SolverSettings, l0: f64) -> Result<SloshingPeriods, String> {
     let (l, h) = (0.5, 0.25);
-    let scene = SceneConfig {
-        gauges: vec![0.05, l - 0.05],
-        ..tank(l, h, l0)
-    };
+    let scene = tank(l, h, l0);
     let exact = 2.0 * PI / sloshing_omega(&scene);
     let burst = 3.0 * exact;
-    let motion = ResonantBurst {
-        amplitude: 0.002,
-        omega: 2.0 * PI / exact,
-        duration: burst,
-    };
-    let mut solver = solver_for(scene, settings)?;
-    let (mut ts, mut eta) = (Vec::new(), Vec::new());
     let end = burst + 3.0 * exact;
-    let wall = timed_run(&mut solver, &motion, 0.01, end, |t, s| {
-        if t > burst {
-            let g = s.measure().gauge_elevation;
-            ts.push(t);
-            eta.push(g[0] - g[1]);
-        }
-    })?;
-    let period = fit_damped_period(&ts, &eta, exact);
-    let detail = format!("period {period:.4} s, linear theory {exact:.4} s");
-    Ok(result(
-        (period - exact).abs() / exact,
-        end,
-        wall,
-        &solver,
-        detail,
-    ))
+    let mut out = SloshingPeriods {
+        exact,
+        periods: Vec::new(),
+        simulated_s: 0.0,
+        wall_s: 0.0,
+        substeps: 0,
+        fluid_particles: 0,
+    };
+    for amplitude in SLOSHING_BURST_AMPLITUDES {
+        let motion = ResonantBurst {
+            amplitude,
+            omega: 2.0 * PI / exact,
+            duration: burst,
+        };
+        let mut solver = solver_for(scene.clone(), settings)?;
+        let (mut ts, mut x_cm) = (Vec::new(), Vec::new());
+        let wall = timed_run(&mut solver, &motion, 0.01, end, |t, s| {
+            if t > burst {
+                let (p, kin, pivot) = (s.particles(), s.kinematics(), s.scene().pivot);
+                let fluid = &p.position[..p.n_fluid];
+                let sum: f64 = fluid.iter().map(|&q| kin.to_tank(q, pivot).x).sum();
+                ts.push(t);
+                x_cm.push(sum / fluid.len() as f64);
+            }
+        })?;
+        out.periods.push(fit_damped_period(&ts, &x_cm, exact));
+        out.simulated_s += end;
+        out.wall_s += wall;
+        out.substeps += solver.substeps_total();
+        out.fluid_particles = solver.particles().n_fluid;
+    }
+    Ok(out)
+}
+
+fn sloshing_period(settings: SolverSettings, l0: f64) -> Result<CaseResult, String> {
+    let r = sloshing_periods(settings, l0)?;
+    let periods: Vec<String> = r.periods.iter().map(|p| format!("{p:.4}")).collect();
+    Ok(CaseResult {
+        error: r.mean_error().abs(),
+        simulated_s: r.simulated_s,
+        wall_s: r.wall_s,
+        substeps: r.substeps,
+        fluid_particles: r.fluid_particles,
+        detail: format!(
+            "periods {} s (mean {:.4}), linear theory {:.4} s",
+            periods.join(" "),
+            r.mean(),
+            r.exact
+        ),
+    })
 }
 
 fn dam_break_front(settings: SolverSettings, l0: f64) -> Result<CaseResult, String> {

@@ -8,6 +8,7 @@
 //! so one hierarchy can serve several solves (see `super::reuse`).
 
 use super::csr::Csr;
+use rayon::prelude::*;
 use sprs::CsMat;
 
 /// Strength threshold: |a_ij| >= THETA sqrt(a_ii a_jj).
@@ -39,6 +40,8 @@ pub struct AmgWork {
     b: Vec<Vec<f64>>,
     x: Vec<Vec<f64>>,
     res: Vec<Vec<f64>>,
+    /// Values before a hybrid smoothing sweep.
+    old: Vec<f64>,
 }
 
 /// Aggregates of strongly connected nodes; returns the aggregate of each node and the count.
@@ -207,6 +210,7 @@ impl Amg {
             b: sizes.iter().map(|&n| vec![0.0; n]).collect(),
             x: sizes.iter().map(|&n| vec![0.0; n]).collect(),
             res: sizes.iter().map(|&n| vec![0.0; n]).collect(),
+            old: Vec::with_capacity(sizes[0]),
         }
     }
 
@@ -219,7 +223,7 @@ impl Amg {
             let lv = &self.levels[l];
             let (x, b, res) = (&mut w.x[l], &w.b[l], &mut w.res[l]);
             x.iter_mut().for_each(|v| *v = 0.0);
-            gauss_seidel(&lv.a, &lv.inv_diag, b, x, false);
+            gauss_seidel(&lv.a, &lv.inv_diag, b, x, false, true, &mut w.old);
             lv.a.residual(b, x, res);
             let next = &mut w.b[l + 1];
             lv.r.mul_vec(&w.res[l], next);
@@ -233,7 +237,7 @@ impl Amg {
             lv.p.mul_vec(&coarse[0], corr);
             let x = &mut fine[l];
             x.iter_mut().zip(corr.iter()).for_each(|(x, c)| *x += c);
-            gauss_seidel(&lv.a, &lv.inv_diag, &w.b[l], x, true);
+            gauss_seidel(&lv.a, &lv.inv_diag, &w.b[l], x, true, false, &mut w.old);
         }
         z.copy_from_slice(&w.x[0]);
     }
@@ -260,16 +264,73 @@ impl Amg {
     }
 }
 
+/// Rows per block of the hybrid Gauss-Seidel sweep, at least.
+const GS_BLOCK_MIN: usize = 2048;
+
+/// Row blocks for a smoothing sweep: one per worker thread (fewer for small levels). The blocks
+/// depend only on the size and the thread count, so results do too.
+fn sweep_blocks(rows: usize) -> usize {
+    rayon::current_num_threads().min(rows / GS_BLOCK_MIN).max(1)
+}
+
 /// One Gauss-Seidel sweep, forward or backward (the pair makes the V-cycle symmetric).
-fn gauss_seidel(a: &Csr, inv_diag: &[f64], b: &[f64], x: &mut [f64], backward: bool) {
-    let mut sweep = |i: usize| {
-        let (c, v) = a.row(i);
-        let ax: f64 = c.iter().zip(v).map(|(&j, a)| a * x[j as usize]).sum();
-        x[i] += (b[i] - ax) * inv_diag[i];
-    };
-    if backward {
-        (0..a.rows).rev().for_each(&mut sweep);
-    } else {
-        (0..a.rows).for_each(&mut sweep);
+///
+/// With several blocks it is the hybrid ("processor-block") Gauss-Seidel of parallel AMG codes:
+/// inside a block rows see their block's new values, across blocks the values from before the
+/// sweep. The backward hybrid sweep is still the adjoint of the forward one, so the V-cycle stays
+/// symmetric. `x_was_zero` skips the copy of the old values when the sweep starts from zero.
+fn gauss_seidel(
+    a: &Csr,
+    inv_diag: &[f64],
+    b: &[f64],
+    x: &mut [f64],
+    backward: bool,
+    x_was_zero: bool,
+    old: &mut Vec<f64>,
+) {
+    let blocks = sweep_blocks(a.rows);
+    if blocks == 1 {
+        let mut sweep = |i: usize| {
+            let (c, v) = a.row(i);
+            let ax: f64 = c.iter().zip(v).map(|(&j, a)| a * x[j as usize]).sum();
+            x[i] += (b[i] - ax) * inv_diag[i];
+        };
+        if backward {
+            (0..a.rows).rev().for_each(&mut sweep);
+        } else {
+            (0..a.rows).for_each(&mut sweep);
+        }
+        return;
     }
+    old.clear();
+    if x_was_zero {
+        old.resize(a.rows, 0.0);
+    } else {
+        old.extend_from_slice(x);
+    }
+    let len = a.rows.div_ceil(blocks);
+    let old = &old[..];
+    x.par_chunks_mut(len).enumerate().for_each(|(blk, xb)| {
+        let lo = blk * len;
+        let hi = lo + xb.len();
+        let mut sweep = |i: usize| {
+            let (c, v) = a.row(i);
+            let mut ax = 0.0;
+            for (&j, a) in c.iter().zip(v) {
+                let j = j as usize;
+                let xj = if j >= lo && j < hi {
+                    xb[j - lo]
+                } else {
+                    old[j]
+                };
+                ax += a * xj;
+            }
+            xb[i - lo] += (b[i] - ax) * inv_diag[i];
+        };
+        if backward {
+            (lo..hi).rev().for_each(&mut sweep);
+        } else {
+            (lo..hi).for_each(&mut sweep);
+        }
+    });
 }

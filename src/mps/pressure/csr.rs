@@ -8,10 +8,10 @@ use rayon::prelude::*;
 use sprs::CsMat;
 
 /// Rows of one parallel task.
-const BLOCK: usize = 512;
+pub(crate) const BLOCK: usize = 512;
 /// Below this many stored entries everything runs on the calling thread (a rayon wake-up costs
 /// more than the arithmetic).
-const PARALLEL_MIN_NNZ: usize = 40_000;
+pub(crate) const PARALLEL_MIN_NNZ: usize = 40_000;
 
 #[derive(Clone, Debug, Default)]
 pub struct Csr {

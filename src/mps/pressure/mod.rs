@@ -8,8 +8,8 @@
 pub mod amg;
 pub mod csr;
 pub mod pcg;
+pub mod reuse;
 
-use super::kernel::weight;
 use super::operators::Operators;
 use rayon::prelude::*;
 use sprs::CsMat;
@@ -54,7 +54,6 @@ pub fn assemble(
     }
     let n = particle_of.len();
     let coef = ops.laplacian_coefficient() / density;
-    let re = ops.lattice.re;
 
     // Rows in parallel chunks, then concatenated in order (deterministic).
     const CHUNK: usize = 1024;
@@ -69,16 +68,13 @@ pub fn assemble(
             let mut row: Vec<(u32, f64)> = Vec::with_capacity(32);
             for u in range {
                 let i = particle_of[u] as usize;
-                let pi = ops.position[i];
                 let mut diag = alpha_over_dt2;
                 let mut touches_surface = false;
                 row.clear();
-                for &j in ops.neighbours.of(i) {
-                    let j = j as usize;
+                for (j, _, _, w) in ops.pairs(i) {
                     if j >= n_p {
                         continue;
                     }
-                    let w = weight((ops.position[j] - pi).norm(), re);
                     if w <= 0.0 {
                         continue;
                     }

@@ -3,9 +3,12 @@
 //!
 //! Preconditioners: Jacobi (cheap, parallel, but the PPE diagonal is nearly uniform so it gains
 //! little), incomplete Cholesky IC(0) (about 3x fewer iterations; its triangular solves are
-//! sequential) and smoothed-aggregation multigrid (another 4x fewer; worth its set-up on large
-//! systems). `Auto` chooses by size. The sparse matrix-vector product runs in parallel, row by row (deterministic).
+//! sequential) and smoothed-aggregation multigrid (another 5-10x fewer). The solver keeps a
+//! multigrid hierarchy across sub-steps (`super::reuse`), which makes it the cheapest at every
+//! size we measured. The sparse matrix-vector product runs in parallel, row by row
+//! (deterministic).
 
+use super::csr::{BLOCK, PARALLEL_MIN_NNZ};
 use crate::mps::parallel;
 use rayon::prelude::*;
 use sprs::CsMat;
@@ -17,14 +20,11 @@ pub enum Preconditioner {
     IncompleteCholesky,
     /// Smoothed-aggregation algebraic multigrid, one V-cycle.
     Multigrid,
-    /// IC(0) below `MULTIGRID_MIN` unknowns, multigrid above: measured by `cargo bench --bench
-    /// kernels` on the dam break, multigrid costs more than it saves at 6k unknowns (13.8 vs
-    /// 9.9 ms a sub-step) and halves the solve at 21k (45 vs 104 ms).
+    /// The default: multigrid, kept across sub-steps by the solver. Measured on the calm tank and
+    /// the dam break (300 to 21k pressure unknowns), it beats IC(0) at every size: 0.61 vs 0.82
+    /// ms a sub-step at 280 particles, 1.65 vs 2.69 at 900, 10.9 vs 17 at 5.6k (dam break).
     Auto,
 }
-
-/// Size above which `Auto` picks multigrid.
-pub const MULTIGRID_MIN: usize = 12_000;
 
 /// Outcome of one solve.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -39,7 +39,7 @@ pub struct SolveReport {
 /// the ~6 operations of an iteration costs more than the arithmetic.
 const PARALLEL_MIN: usize = 30_000;
 
-/// y = A x, rows in parallel for large systems.
+/// y = A x, rows in parallel once the matrix is large enough to pay for the pool's wake-up.
 pub fn multiply(a: &CsMat<f64>, x: &[f64], y: &mut [f64]) {
     let (indptr, indices, data) = (a.indptr(), a.indices(), a.data());
     let indptr = indptr.raw_storage();
@@ -50,13 +50,14 @@ pub fn multiply(a: &CsMat<f64>, x: &[f64], y: &mut [f64]) {
         }
         s
     };
-    if y.len() < PARALLEL_MIN {
+    if data.len() < PARALLEL_MIN_NNZ {
         y.iter_mut().enumerate().for_each(|(i, yi)| *yi = row(i));
     } else {
-        y.par_iter_mut()
-            .enumerate()
-            .with_min_len(1024)
-            .for_each(|(i, yi)| *yi = row(i));
+        y.par_chunks_mut(BLOCK).enumerate().for_each(|(b, ys)| {
+            for (k, yi) in ys.iter_mut().enumerate() {
+                *yi = row(b * BLOCK + k);
+            }
+        });
     }
 }
 
@@ -194,9 +195,7 @@ impl Precond {
                 Precond::Jacobi(inv)
             }
             Preconditioner::IncompleteCholesky => Precond::Ic(IncompleteCholesky::factor(a)),
-            Preconditioner::Multigrid => Self::multigrid(a),
-            Preconditioner::Auto if a.rows() >= MULTIGRID_MIN => Self::multigrid(a),
-            Preconditioner::Auto => Precond::Ic(IncompleteCholesky::factor(a)),
+            Preconditioner::Multigrid | Preconditioner::Auto => Self::multigrid(a),
         }
     }
 

@@ -1,0 +1,162 @@
+//! A multigrid hierarchy kept across sub-steps (a "frozen" preconditioner).
+//!
+//! Particles move at most a fraction of a spacing per sub-step, so the PPE of the next sub-steps
+//! differs little from the one a hierarchy was built on, and building it costs as much as
+//! solving with it. The hierarchy is kept and mapped onto each new system through particle
+//! numbers: an unknown whose particle was an unknown at build time uses the cycle, one that was
+//! not (it was on the surface) falls back to Jacobi. With S the selection of mapped unknowns and
+//! E of the others, M^-1 = S^T B S + E^T D^-1 E with B the SPD V-cycle, which is SPD, so the
+//! PCG stays a PCG and the answer is as accurate as before; only the iteration count can grow.
+//! It is rebuilt after `MAX_USES` solves or as soon as a solve needs clearly more iterations
+//! than the first one did.
+//!
+//! The rebuild schedule depends only on the solver's state, and the hierarchy is a
+//! deterministic function of the matrix it was built from, which the state keeps: a restored
+//! state therefore continues bit for bit.
+
+use super::amg::Amg;
+use super::{NOT_UNKNOWN, PressureSystem};
+use sprs::CsMat;
+use std::sync::Arc;
+
+/// Solves with one hierarchy at most (measured on the dam break: see `scripts/bench`).
+pub const MAX_USES: u32 = 10;
+/// Rebuild once a solve needs more than GROWTH x the first solve's iterations + SLACK.
+const GROWTH: f64 = 1.5;
+const SLACK: usize = 2;
+
+/// What a hierarchy was built from; enough to rebuild it exactly.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Source {
+    pub matrix: CsMat<f64>,
+    /// Particle of each unknown at build time.
+    pub particle_of: Vec<u32>,
+    /// Pressure-carrying particles at build time.
+    pub n_pressure: usize,
+}
+
+#[derive(Clone)]
+pub struct FrozenMultigrid {
+    amg: Arc<Amg>,
+    /// Unknown at build time of each pressure-carrying particle (NOT_UNKNOWN for none).
+    unknown_of: Arc<Vec<u32>>,
+    source: Arc<Source>,
+    /// Solves done with it, iterations of the first and of the latest.
+    pub uses: u32,
+    pub first_iterations: usize,
+    pub last_iterations: usize,
+}
+
+impl std::fmt::Debug for FrozenMultigrid {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("FrozenMultigrid")
+            .field("unknowns", &self.source.particle_of.len())
+            .field("uses", &self.uses)
+            .field("first_iterations", &self.first_iterations)
+            .field("last_iterations", &self.last_iterations)
+            .finish()
+    }
+}
+
+impl FrozenMultigrid {
+    /// A fresh hierarchy for `system`.
+    pub fn build(system: &PressureSystem) -> Self {
+        Self::from_source(
+            Source {
+                matrix: system.matrix.clone(),
+                particle_of: system.particle_of.clone(),
+                n_pressure: system.unknown_of.len(),
+            },
+            0,
+            0,
+            0,
+        )
+    }
+
+    /// Rebuilds a hierarchy with its counters (a restored state).
+    pub fn from_source(source: Source, uses: u32, first: usize, last: usize) -> Self {
+        let mut unknown_of = vec![NOT_UNKNOWN; source.n_pressure];
+        for (u, &i) in source.particle_of.iter().enumerate() {
+            unknown_of[i as usize] = u as u32;
+        }
+        Self {
+            amg: Arc::new(Amg::new(&source.matrix)),
+            unknown_of: Arc::new(unknown_of),
+            source: Arc::new(source),
+            uses,
+            first_iterations: first,
+            last_iterations: last,
+        }
+    }
+
+    pub fn source(&self) -> &Source {
+        &self.source
+    }
+
+    /// Whether the next solve should build a new hierarchy instead.
+    pub fn is_stale(&self, n_pressure: usize) -> bool {
+        self.uses >= MAX_USES
+            || n_pressure != self.source.n_pressure
+            || (self.uses > 0
+                && self.last_iterations as f64
+                    > GROWTH * self.first_iterations as f64 + SLACK as f64)
+    }
+
+    /// Counts a solve done with this hierarchy.
+    pub fn record(&mut self, iterations: usize) {
+        if self.uses == 0 {
+            self.first_iterations = iterations;
+        }
+        self.last_iterations = iterations;
+        self.uses += 1;
+    }
+
+    /// A preconditioner z = M^-1 r for `system` (which may differ from the source).
+    pub fn preconditioner<'a>(
+        &'a self,
+        system: &'a PressureSystem,
+    ) -> impl FnMut(&[f64], &mut [f64]) + 'a {
+        let n_old = self.amg.size();
+        // Old unknown of each new unknown, and the Jacobi fallback for unmapped ones.
+        let map: Vec<u32> = system
+            .particle_of
+            .iter()
+            .map(|&i| {
+                self.unknown_of
+                    .get(i as usize)
+                    .copied()
+                    .unwrap_or(NOT_UNKNOWN)
+            })
+            .collect();
+        let fallback: Vec<f64> = system
+            .matrix
+            .outer_iterator()
+            .enumerate()
+            .map(|(u, row)| {
+                if map[u] == NOT_UNKNOWN {
+                    row.get(u).map_or(1.0, |d| 1.0 / d)
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let mut work = self.amg.workspace();
+        let (mut r_old, mut z_old) = (vec![0.0; n_old], vec![0.0; n_old]);
+        move |r: &[f64], z: &mut [f64]| {
+            r_old.iter_mut().for_each(|v| *v = 0.0);
+            for (u, &o) in map.iter().enumerate() {
+                if o != NOT_UNKNOWN {
+                    r_old[o as usize] = r[u];
+                }
+            }
+            self.amg.apply(&mut work, &r_old, &mut z_old);
+            for (u, &o) in map.iter().enumerate() {
+                z[u] = if o != NOT_UNKNOWN {
+                    z_old[o as usize]
+                } else {
+                    r[u] * fallback[u]
+                };
+            }
+        }
+    }
+}
