@@ -38,12 +38,13 @@ pub struct SchemeOptions {
     pub gradient: GradientModel,
     pub source: SourceModel,
     /// Particle shifting coefficient A (Lind et al. 2012, adapted to MPS; 0 disables it): the
-    /// shift is -D grad C with D = A l0 |u - u_tank| dt, velocity-scaled after Skillen et al.
-    /// (2013). A constant D (0.05 l0^2, the previous choice) shifted slow flows as hard as fast
-    /// ones and shortened the first sloshing period by 3-5 % (ensemble of bursts, l0 = 0.01 m);
-    /// scaled with A = 8 the period is within 0.5 %, hydrostatics improve slightly (1.5 %
-    /// against 1.6 %) and the pressure noise of smooth sloshing rises from 12 to 16 %
-    /// (A = 2 and 4 measured too: hydrostatics 2.8 % and 2.2 %, noise 20 % at A = 4).
+    /// shift is -D grad C with D = min(A l0 |u - u_tank| dt, SHIFTING_MAX_DIFFUSION l0^2),
+    /// velocity-scaled after Skillen et al. (2013). The constant D = 0.05 l0^2 used before
+    /// shifted slow flows as hard as fast ones and shortened the first sloshing period by 3-5 %
+    /// (ensembles of bursts at l0 = 0.01 m); with A = 8 and the cap the period is -1.5 %, the
+    /// calm-tank pressure 1.2-2.3 %, the pressure noise of smooth sloshing 15 % (12 % before).
+    /// Without the cap the dam break takes 50 % more sub-steps (shifts of 0.1 l0 a step overrun
+    /// the neighbour-list skin); A = 4 gave -2.3 % and 1.6-2.8 %.
     pub shifting: f64,
     /// Fluid compressibility in the PPE diagonal [1/Pa] (textbook value for water 4.5e-10).
     pub compressibility: f64,
@@ -95,6 +96,9 @@ pub mod surface {
 /// g dt^2 / (gamma l0) next to a wall before its pressure holds the weight; the sub-step is
 /// limited so that this stays below `MAX_COMPRESSION` (the surface test's margin is 3 %).
 pub const MAX_COMPRESSION: f64 = 0.005;
+
+/// Upper bound of the shifting diffusion coefficient, in l0^2 (see `SchemeOptions::shifting`).
+pub const SHIFTING_MAX_DIFFUSION: f64 = 0.05;
 
 /// Collision guard (Koshizuka, Shibata & Murotani 2018): approaching pairs closer than
 /// `DISTANCE` l0 exchange an inelastic impulse with restitution `RESTITUTION`.

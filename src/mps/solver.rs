@@ -630,9 +630,11 @@ impl Solver {
                         g += r_ij * (w / (r * r));
                     }
                     // Skillen et al. (2013): the diffusion coefficient scales with the distance
-                    // the particle travels in the step, so slow flows are hardly shifted.
+                    // the particle travels in the step, so slow flows are hardly shifted; capped
+                    // so that fast flows are shifted no harder than before.
                     let u_rel = velocity[i] - kin_next.velocity_at_inertial(position[i], pivot);
-                    let coef = opts.shifting * l0 * u_rel.norm() * dt;
+                    let coef = (opts.shifting * l0 * u_rel.norm() * dt)
+                        .min(scheme::SHIFTING_MAX_DIFFUSION * l0 * l0);
                     let d = g * (-(DIM as f64) / n0 * coef);
                     let cap = 0.1 * l0;
                     if d.norm() > cap {
