@@ -5,7 +5,8 @@
 //! `cargo bench --bench dam_break`; MPS_BENCH_SECONDS shortens the simulated time,
 //! MPS_BENCH_SPACINGS picks the spacings (comma-separated), MPS_BENCH_SCHEMES one scheme
 //! (standard or improved), MPS_BENCH_PRECONDITIONER the PCG preconditioner (ic or amg),
-//! MPS_BENCH_COURANT the Courant number (default 0.2, the solver's default).
+//! MPS_BENCH_COURANT the Courant number (default 0.2, the solver's default). A run that fails
+//! (the solver's typed error) prints FAILED with the error instead of its timing.
 
 use mps_tank::mps::kinematics::AtRest;
 use mps_tank::mps::pressure::pcg::Preconditioner;
@@ -61,13 +62,31 @@ fn main() {
             let (mut substeps, mut iterations) = (0usize, 0usize);
             let start = Instant::now();
             let mut t = 0.0;
+            let mut failure = None;
             while t < seconds - 1e-9 {
                 t = (t + 0.01).min(seconds);
-                let r = s.advance_to(t, &AtRest).expect("dam break step");
-                substeps += r.substeps;
-                iterations += r.ppe_iterations;
+                match s.advance_to(t, &AtRest) {
+                    Ok(r) => {
+                        substeps += r.substeps;
+                        iterations += r.ppe_iterations;
+                    }
+                    Err(e) => {
+                        failure = Some(e);
+                        break;
+                    }
+                }
             }
             let wall = start.elapsed().as_secs_f64();
+            if let Some(e) = failure {
+                // A configuration that breaks is a result too: say where, keep benchmarking.
+                println!(
+                    "{:<9} {:>7} {:>8} FAILED after {substeps} sub-steps: {e}",
+                    format!("{scheme:?}").to_lowercase(),
+                    l0,
+                    s.particles().n_fluid,
+                );
+                continue;
+            }
             println!(
                 "{:<9} {:>7} {:>8} {:>12.2} {:>9} {:>10.1} {:>14.2}",
                 format!("{scheme:?}").to_lowercase(),
