@@ -549,33 +549,9 @@ impl Solver {
             Preconditioner::Multigrid | Preconditioner::Auto
         );
         let (solve, ppe_multigrid) = if multigrid {
-            let start = x.clone();
-            let mut mg = match &self.ppe_multigrid {
-                Some(m) if !m.is_stale(n_a) => m.clone(),
-                _ => FrozenMultigrid::build(&system),
-            };
-            let mut solve = pcg::solve_with(
-                &system.matrix,
-                &rhs,
-                &mut x,
-                tolerance,
-                max_it,
-                mg.preconditioner(&system),
-            );
-            if !solve.converged && mg.uses > 0 {
-                // An old hierarchy may have drifted too far: one retry with a fresh one.
-                mg = FrozenMultigrid::build(&system);
-                x = start;
-                solve = pcg::solve_with(
-                    &system.matrix,
-                    &rhs,
-                    &mut x,
-                    tolerance,
-                    max_it,
-                    mg.preconditioner(&system),
-                );
-            }
-            mg.record(solve.iterations);
+            let kept = self.ppe_multigrid.as_ref().filter(|m| !m.is_stale(n_a));
+            let (solve, mg) =
+                FrozenMultigrid::solve(kept, &system, &rhs, &mut x, tolerance, max_it);
             (solve, Some(mg))
         } else {
             let kind = self.settings.preconditioner;

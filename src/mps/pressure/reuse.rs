@@ -15,6 +15,7 @@
 //! state therefore continues bit for bit.
 
 use super::amg::Amg;
+use super::pcg::{self, SolveReport};
 use super::{NOT_UNKNOWN, PressureSystem};
 use sprs::CsMat;
 use std::sync::Arc;
@@ -109,6 +110,34 @@ impl FrozenMultigrid {
         }
         self.last_iterations = iterations;
         self.uses += 1;
+    }
+
+    /// Solves `system` from the guess in `x` with the `kept` hierarchy, or a fresh one when
+    /// there is none; a kept one that fails to converge (it may have drifted too far) gets one
+    /// retry with a fresh hierarchy. Returns the report and the hierarchy to keep, with this
+    /// solve counted.
+    pub fn solve(
+        kept: Option<&Self>,
+        system: &PressureSystem,
+        rhs: &[f64],
+        x: &mut [f64],
+        tolerance: f64,
+        max_iterations: usize,
+    ) -> (SolveReport, Self) {
+        let run = |mg: &Self, x: &mut [f64]| {
+            let m = mg.preconditioner(system);
+            pcg::solve_with(&system.matrix, rhs, x, tolerance, max_iterations, m)
+        };
+        let mut mg = kept.cloned().unwrap_or_else(|| Self::build(system));
+        let start = (mg.uses > 0).then(|| x.to_vec());
+        let mut report = run(&mg, x);
+        if let (false, Some(start)) = (report.converged, start) {
+            mg = Self::build(system);
+            x.copy_from_slice(&start);
+            report = run(&mg, x);
+        }
+        mg.record(report.iterations);
+        (report, mg)
     }
 
     /// A preconditioner z = M^-1 r for `system` (which may differ from the source).
