@@ -5,12 +5,15 @@
 //! `cargo bench --bench dam_break`; MPS_BENCH_SECONDS shortens the simulated time,
 //! MPS_BENCH_SPACINGS picks the spacings (comma-separated), MPS_BENCH_SCHEMES one scheme
 //! (standard or improved), MPS_BENCH_PRECONDITIONER the PCG preconditioner (ic or amg),
-//! MPS_BENCH_COURANT the Courant number (default 0.2, the solver's default). A run that fails
+//! MPS_BENCH_COURANT the Courant number (default 0.2, the solver's default), MPS_BENCH_TOLERANCE
+//! the PCG tolerance (default 1e-6). A run that fails
 //! (the solver's typed error) prints FAILED with the error instead of its timing.
 
 use mps_tank::mps::kinematics::AtRest;
 use mps_tank::mps::pressure::pcg::Preconditioner;
-use mps_tank::mps::{PressureScheme, SceneConfig, SchemeOptions, Solver, SolverSettings, Vec2};
+use mps_tank::mps::{
+    PressureScheme, SceneConfig, SchemeOptions, Solver, SolverSettings, StepProfile, Vec2,
+};
 use std::time::Instant;
 
 mod common;
@@ -41,6 +44,7 @@ fn main() {
         "{:<9} {:>7} {:>8} {:>12} {:>9} {:>10} {:>14}",
         "scheme", "l0 [m]", "fluid", "wall s/sim s", "substeps", "PCG it/st", "us/particle-st"
     );
+    let mut profiles = Vec::new();
     for &l0 in &spacings {
         for &scheme in &schemes {
             let scene = SceneConfig {
@@ -52,6 +56,12 @@ fn main() {
                 courant,
                 ..Default::default()
             };
+            if let Some(tol) = std::env::var("MPS_BENCH_TOLERANCE")
+                .ok()
+                .and_then(|s| s.parse().ok())
+            {
+                settings.ppe_tolerance = tol;
+            }
             match std::env::var("MPS_BENCH_PRECONDITIONER").as_deref() {
                 Ok("ic") => settings.preconditioner = Preconditioner::IncompleteCholesky,
                 Ok("amg") => settings.preconditioner = Preconditioner::Multigrid,
@@ -60,6 +70,7 @@ fn main() {
             let mut s = Solver::new(scene, settings).expect("scene");
             let n = s.particles().n_active();
             let (mut substeps, mut iterations) = (0usize, 0usize);
+            let mut profile = StepProfile::default();
             let start = Instant::now();
             let mut t = 0.0;
             let mut failure = None;
@@ -69,6 +80,7 @@ fn main() {
                     Ok(r) => {
                         substeps += r.substeps;
                         iterations += r.ppe_iterations;
+                        profile = profile.plus(&r.profile);
                     }
                     Err(e) => {
                         failure = Some(e);
@@ -97,6 +109,35 @@ fn main() {
                 iterations as f64 / substeps.max(1) as f64,
                 1e6 * wall / (substeps.max(1) * n) as f64
             );
+            profiles.push((scheme, l0, substeps, profile));
         }
+    }
+    // Where the time of a sub-step goes (ms per sub-step; the phases of StepProfile).
+    println!(
+        "{:<9} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8} {:>10} {:>8}",
+        "ms/substep",
+        "l0 [m]",
+        "search",
+        "predict",
+        "density",
+        "assembly",
+        "solve",
+        "correction",
+        "sum"
+    );
+    for (scheme, l0, substeps, p) in profiles {
+        let ms = |x: f64| 1e3 * x / substeps.max(1) as f64;
+        println!(
+            "{:<9} {:>7} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>10.2} {:>8.2}",
+            format!("{scheme:?}").to_lowercase(),
+            l0,
+            ms(p.search),
+            ms(p.predict),
+            ms(p.density),
+            ms(p.assembly),
+            ms(p.solve),
+            ms(p.correction),
+            ms(p.total())
+        );
     }
 }

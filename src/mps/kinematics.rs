@@ -99,7 +99,7 @@ impl TankKinematics {
 
 /// A prescribed tank motion: kinematics at any time. Implementations must be exact (analytic or
 /// polynomial), so that walls move smoothly within a step.
-pub trait TankMotion {
+pub trait TankMotion: Sync {
     fn kinematics(&self, t: f64) -> TankKinematics;
 }
 
@@ -114,7 +114,7 @@ impl TankMotion for AtRest {
 }
 
 /// Any closure `t -> kinematics` is a motion.
-impl<F: Fn(f64) -> TankKinematics> TankMotion for F {
+impl<F: Fn(f64) -> TankKinematics + Sync> TankMotion for F {
     fn kinematics(&self, t: f64) -> TankKinematics {
         self(t)
     }

@@ -19,7 +19,7 @@ pub use kinematics::{TankKinematics, TankMotion, TankPose};
 pub use measure::Measurements;
 pub use scene::{SceneConfig, SceneError};
 pub use scheme::{PressureScheme, SchemeOptions};
-pub use solver::{AdvanceReport, Solver, SolverSettings};
+pub use solver::{AdvanceReport, Solver, SolverSettings, StepProfile};
 
 /// 2D vectors in the (x, z) plane: x along the tank bottom, z up.
 pub type Vec2 = nalgebra::Vector2<f64>;

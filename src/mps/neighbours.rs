@@ -84,40 +84,17 @@ impl CellGrid {
 ///
 /// Panics only if the particle count exceeds u32 (prevented by the scene's particle limit).
 pub fn build(pos: &[Vec2], n_query: usize, radius: f64) -> NeighbourList {
-    search(pos, n_query, radius, None).0
-}
-
-/// [`build`], and in the same pass the [`Pairs`] inside `re` (<= `radius`) at these positions:
-/// what `Pairs::build(pos, &list, re)` gives, bit for bit, without a second pass.
-pub fn build_with_pairs(
-    pos: &[Vec2],
-    n_query: usize,
-    radius: f64,
-    re: f64,
-) -> (NeighbourList, Pairs) {
-    let (list, pairs) = search(pos, n_query, radius, Some(re));
-    (list, pairs.unwrap_or_default())
-}
-
-fn search(
-    pos: &[Vec2],
-    n_query: usize,
-    radius: f64,
-    re: Option<f64>,
-) -> (NeighbourList, Option<Pairs>) {
     assert!(pos.len() < u32::MAX as usize);
     let grid = CellGrid::build(pos, radius);
     let r2 = radius * radius;
-    let chunks: Vec<(Vec<u32>, Vec<u32>, Option<PairChunk>)> = (0..n_query.div_ceil(CHUNK))
+    let chunks: Vec<(Vec<u32>, Vec<u32>)> = (0..n_query.div_ceil(CHUNK))
         .into_par_iter()
         .map(|c| {
             let range = c * CHUNK..((c + 1) * CHUNK).min(n_query);
             let mut counts = Vec::with_capacity(range.len());
             let mut index = Vec::with_capacity(range.len() * 24);
-            let mut pairs = re.map(|_| empty_chunk(range.len()));
             for i in range {
                 let before = index.len();
-                let pairs_before = pairs.as_ref().map_or(0, |c| c.1.len());
                 let p = pos[i];
                 let cx = (((p.x - grid.origin.x) * grid.inv_cell) as usize).min(grid.nx - 1);
                 let cy = (((p.y - grid.origin.y) * grid.inv_cell) as usize).min(grid.ny - 1);
@@ -127,39 +104,28 @@ fn search(
                     let (a, b) = (grid.cell_start[row + x0], grid.cell_start[row + x1 + 1]);
                     // Cells x0..=x1 of one row are contiguous in the sorted array.
                     for &j in &grid.sorted[a as usize..b as usize] {
-                        let r_ij = pos[j as usize] - p;
-                        if j as usize != i && r_ij.norm_squared() < r2 {
+                        if j as usize != i && (pos[j as usize] - p).norm_squared() < r2 {
                             index.push(j);
-                            if let (Some(chunk), Some(re)) = (pairs.as_mut(), re) {
-                                push_pair(chunk, j, r_ij, re);
-                            }
                         }
                     }
                 }
                 counts.push((index.len() - before) as u32);
-                if let Some(chunk) = pairs.as_mut() {
-                    let added = chunk.1.len() - pairs_before;
-                    chunk.0.push(added as u32);
-                }
             }
-            (counts, index, pairs)
+            (counts, index)
         })
         .collect();
-    let total: usize = chunks.iter().map(|(_, idx, _)| idx.len()).sum();
+    let total: usize = chunks.iter().map(|(_, idx)| idx.len()).sum();
     let mut start = Vec::with_capacity(n_query + 1);
     let mut index = Vec::with_capacity(total);
     start.push(0u32);
-    let mut pair_chunks = Vec::with_capacity(chunks.len());
-    for (counts, idx, pairs) in chunks {
+    for (counts, idx) in chunks {
         for c in counts {
             let last = *start.last().unwrap_or(&0);
             start.push(last + c);
         }
         index.extend_from_slice(&idx);
-        pair_chunks.extend(pairs);
     }
-    let pairs = re.map(|_| Pairs::concatenate(n_query, pair_chunks));
-    (NeighbourList { start, index }, pairs)
+    NeighbourList { start, index }
 }
 
 /// The neighbours inside re of every queried particle with their offset r_ij = x_j - x_i,
@@ -191,8 +157,10 @@ fn empty_chunk(particles: usize) -> PairChunk {
 
 #[inline]
 fn push_pair(chunk: &mut PairChunk, j: u32, r_ij: Vec2, re: f64) {
-    let r = r_ij.norm();
-    if r < re {
+    // Most skin candidates lie outside re: compare squares, take the root only for pairs.
+    let r2 = r_ij.norm_squared();
+    if r2 < re * re {
+        let r = r2.sqrt();
         chunk.1.push(j);
         chunk.2.push(r_ij);
         chunk.3.push(r);

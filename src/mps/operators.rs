@@ -5,8 +5,8 @@
 //! Neighbours with index >= `n_pressure` (dummy particles) are skipped by the operators that use
 //! pressure; all other operators see every neighbour inside re.
 
-use super::kernel::LatticeConstants;
-use super::neighbours::Pairs;
+use super::kernel::{LatticeConstants, weight};
+use super::neighbours::{NeighbourList, Pairs};
 use super::{DIM, Vec2};
 use nalgebra::Matrix2;
 
@@ -140,8 +140,35 @@ impl Operators<'_> {
     /// 2D / (lambda n0).
     #[inline]
     pub fn laplacian_coefficient(&self) -> f64 {
-        2.0 * DIM as f64 / (self.lattice.lambda * self.lattice.n0)
+        laplacian_coefficient(&self.lattice)
     }
+}
+
+#[inline]
+fn laplacian_coefficient(lattice: &LatticeConstants) -> f64 {
+    2.0 * DIM as f64 / (lattice.lambda * lattice.n0)
+}
+
+/// [`Operators::laplacian_vector`] straight from a skin list at `position`, without a pair
+/// cache: the viscous term is the only operator at the start positions of a sub-step, so
+/// weighing the list once here is cheaper than storing the pairs first. Same sum, same order.
+pub fn laplacian_vector_from_list(
+    lattice: &LatticeConstants,
+    list: &NeighbourList,
+    position: &[Vec2],
+    i: usize,
+    u: &[Vec2],
+) -> Vec2 {
+    let (re, xi) = (lattice.re, position[i]);
+    let mut s = Vec2::zeros();
+    for &j in list.of(i) {
+        let j = j as usize;
+        let r2 = (position[j] - xi).norm_squared();
+        if r2 < re * re {
+            s += (u[j] - u[i]) * weight(r2.sqrt(), re);
+        }
+    }
+    s * laplacian_coefficient(lattice)
 }
 
 #[cfg(test)]

@@ -14,8 +14,8 @@
 use super::error::SolverError;
 use super::kernel::LatticeConstants;
 use super::kinematics::{TankKinematics, TankMotion};
-use super::neighbours::{self, NeighbourList, Pairs};
-use super::operators::Operators;
+use super::neighbours::{self, Pairs};
+use super::operators::{self, Operators};
 use super::particles::Particles;
 use super::pressure::pcg::{self, Preconditioner};
 use super::pressure::reuse::FrozenMultigrid;
@@ -24,6 +24,8 @@ use super::scene::{SceneConfig, SceneError, Wall};
 use super::scheme::{self, GradientModel, SchemeOptions, SourceModel};
 use super::{DIM, Vec2};
 use rayon::prelude::*;
+use std::sync::Arc;
+use std::time::Instant;
 
 /// Numerical settings, separate from the physical scene.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -37,6 +39,9 @@ pub struct SolverSettings {
     pub ppe_tolerance: f64,
     pub ppe_max_iterations: usize,
     pub preconditioner: Preconditioner,
+    /// Worker threads of the solver's own pool; 0 = one per core. Results are bit-identical
+    /// for a given thread count.
+    pub threads: usize,
 }
 
 impl Default for SolverSettings {
@@ -48,6 +53,7 @@ impl Default for SolverSettings {
             ppe_tolerance: 1e-6,
             ppe_max_iterations: 3000,
             preconditioner: Preconditioner::Auto,
+            threads: 0,
         }
     }
 }
@@ -76,6 +82,62 @@ pub struct AdvanceReport {
     pub force: Vec2,
     /// Moment of the fluid on the tank about the pivot, mean over the interval [N m].
     pub moment: f64,
+    /// Wall-clock seconds spent in each phase of the sub-steps.
+    pub profile: StepProfile,
+}
+
+/// Wall-clock seconds per phase of a sub-step, summed over sub-steps: where the time goes.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StepProfile {
+    /// Neighbour search (and the start-position pairs for viscosity).
+    pub search: f64,
+    /// Explicit prediction and collision guard.
+    pub predict: f64,
+    /// Pairs at the predicted positions, number density, free surface, source term.
+    pub density: f64,
+    /// PPE assembly.
+    pub assembly: f64,
+    /// PPE solve (including multigrid set-up).
+    pub solve: f64,
+    /// Pressure-gradient correction, shifting, health checks, force and moment.
+    pub correction: f64,
+}
+
+impl StepProfile {
+    pub fn total(&self) -> f64 {
+        self.search + self.predict + self.density + self.assembly + self.solve + self.correction
+    }
+
+    /// Field-wise sum.
+    pub fn plus(&self, o: &StepProfile) -> StepProfile {
+        let mut s = *self;
+        s.add(o);
+        s
+    }
+
+    fn add(&mut self, o: &StepProfile) {
+        self.search += o.search;
+        self.predict += o.predict;
+        self.density += o.density;
+        self.assembly += o.assembly;
+        self.solve += o.solve;
+        self.correction += o.correction;
+    }
+}
+
+/// Times consecutive phases: each `lap` adds the time since the previous one to a field.
+struct PhaseClock(Instant);
+
+impl PhaseClock {
+    fn start() -> Self {
+        Self(Instant::now())
+    }
+
+    fn lap(&mut self, into: &mut f64) {
+        let now = Instant::now();
+        *into += (now - self.0).as_secs_f64();
+        self.0 = now;
+    }
 }
 
 /// A running simulation: scene, settings and the complete mutable state.
@@ -97,6 +159,10 @@ pub struct Solver {
     /// The multigrid hierarchy kept across sub-steps (part of the state: it shapes the PCG
     /// iterates, so a restored state needs it to continue bit for bit).
     pub(crate) ppe_multigrid: Option<FrozenMultigrid>,
+    /// The solver's own worker threads (not state: a clone shares them). Every parallel loop
+    /// runs inside it, started from one of its workers: handing each loop from an outside
+    /// thread to a pool costs 20-150 us on a 2-core VM, more than most loops' work.
+    pub(crate) pool: Arc<rayon::ThreadPool>,
 }
 
 /// Result of a sub-step before it is committed.
@@ -116,6 +182,7 @@ struct SubstepResult {
     /// Its moment about the pivot [N m].
     moment: f64,
     ppe_multigrid: Option<FrozenMultigrid>,
+    profile: StepProfile,
 }
 
 enum SubstepFailure {
@@ -151,6 +218,14 @@ impl Solver {
         }
         let n_active = particles.n_active();
         let n_sensors = scene.sensors.len();
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(settings.threads)
+            .thread_name(|i| format!("mps-tank-{i}"))
+            .build()
+            .map_err(|e| SceneError {
+                parameter: "solver.threads".into(),
+                message: format!("cannot start {} worker threads: {e}", settings.threads),
+            })?;
         let mut solver = Self {
             scene,
             settings,
@@ -163,6 +238,7 @@ impl Solver {
             last: AdvanceReport::default(),
             sensor_particles,
             ppe_multigrid: None,
+            pool: Arc::new(pool),
         };
         let p = solver.sensor_pressures();
         solver.last.sensor_max = p.clone();
@@ -256,7 +332,8 @@ impl Solver {
             self.last.clone(),
             self.ppe_multigrid.clone(),
         );
-        match self.advance_inner(t_end, motion) {
+        let pool = Arc::clone(&self.pool);
+        match pool.install(|| self.advance_inner(t_end, motion)) {
             Ok(()) => Ok(&self.last),
             Err(e) => {
                 let (p, d, t, s, k, l, m) = backup;
@@ -338,6 +415,7 @@ impl Solver {
             report.trapped_unknowns = result.trapped;
             report.force += kin.rotate_to_tank(result.force) * dt;
             report.moment += result.moment * dt;
+            report.profile.add(&result.profile);
             let p = self.sensor_pressures();
             for (k, pk) in p.iter().enumerate() {
                 report.sensor_max[k] = report.sensor_max[k].max(*pk);
@@ -400,6 +478,7 @@ impl Solver {
     }
 
     fn substep(&self, dt: f64, motion: &dyn TankMotion) -> Result<SubstepResult, SubstepFailure> {
+        let (mut profile, mut clock) = (StepProfile::default(), PhaseClock::start());
         let fatal = SubstepFailure::Fatal;
         let sc = &self.scene;
         let opts = &self.settings.scheme;
@@ -413,23 +492,12 @@ impl Solver {
         }
         let pivot = sc.pivot;
         let skin = self.skin() * l0;
-        // The viscous term needs the pairs at the start positions: found in the same pass.
         let radius = self.lattice.re + skin;
-        let (list, pairs_now): (NeighbourList, Pairs) = if sc.viscosity > 0.0 {
-            neighbours::build_with_pairs(&p.position, n_a, radius, self.lattice.re)
-        } else {
-            (
-                neighbours::build(&p.position, n_a, radius),
-                Pairs::default(),
-            )
-        };
+        let list = neighbours::build(&p.position, n_a, radius);
+
+        clock.lap(&mut profile.search);
 
         // 1. Explicit prediction of fluid velocity (viscosity + gravity) at the start positions.
-        let ops_now = Operators {
-            pairs: &pairs_now,
-            lattice: self.lattice,
-            n_pressure: n_a,
-        };
         let gravity = Vec2::new(0.0, -sc.gravity);
         let nu = sc.viscosity;
         let mut velocity: Vec<Vec2> = (0..n)
@@ -437,7 +505,13 @@ impl Solver {
             .map(|i| {
                 if i < n_f {
                     let visc = if nu > 0.0 {
-                        ops_now.laplacian_vector(i, &p.velocity) * nu
+                        operators::laplacian_vector_from_list(
+                            &self.lattice,
+                            &list,
+                            &p.position,
+                            i,
+                            &p.velocity,
+                        ) * nu
                     } else {
                         Vec2::zeros()
                     };
@@ -493,6 +567,8 @@ impl Solver {
             min_pair = min_pair.min(*min_r);
         }
 
+        clock.lap(&mut profile.predict);
+
         // 3. Number density, surface, source.
         let pairs = Pairs::build(&position, &list, self.lattice.re);
         let ops = Operators {
@@ -519,8 +595,10 @@ impl Solver {
             })
             .collect();
         let n_surface = surface.iter().filter(|s| **s).count();
+        clock.lap(&mut profile.density);
         let system =
             pressure::assemble(&ops, &surface, sc.density, opts.compressibility / (dt * dt));
+        clock.lap(&mut profile.assembly);
         let source = |i: usize| -> f64 {
             let deviation = (density_number[i] - n0) / n0;
             match opts.source {
@@ -540,6 +618,7 @@ impl Solver {
             .iter()
             .map(|&i| p.pressure[i as usize])
             .collect();
+        clock.lap(&mut profile.density);
         let (tolerance, max_it) = (
             self.settings.ppe_tolerance,
             self.settings.ppe_max_iterations,
@@ -565,6 +644,7 @@ impl Solver {
                 time: self.time,
             }));
         }
+        clock.lap(&mut profile.solve);
         // Negative pressures are clamped to zero (the usual choice: no tension in the liquid).
         let pressure: Vec<f64> = (0..n)
             .map(|i| {
@@ -713,6 +793,7 @@ impl Solver {
             .fold((Vec2::zeros(), 0.0), |(fa, ma), (fi, mi)| {
                 (fa + fi, ma + mi)
             });
+        clock.lap(&mut profile.correction);
         Ok(SubstepResult {
             position,
             velocity,
@@ -727,6 +808,7 @@ impl Solver {
             force: -f,
             moment: -m,
             ppe_multigrid,
+            profile,
         })
     }
 

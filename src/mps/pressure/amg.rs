@@ -198,6 +198,15 @@ impl Amg {
         self.levels.first().map_or(self.coarse_n, |l| l.a.rows)
     }
 
+    /// (rows, stored entries) of every level's matrix, the finest first, then the coarsest's
+    /// rows (dense).
+    pub fn level_sizes(&self) -> Vec<(usize, usize)> {
+        let mut v: Vec<(usize, usize)> =
+            self.levels.iter().map(|l| (l.a.rows, l.a.nnz())).collect();
+        v.push((self.coarse_n, self.coarse_n * self.coarse_n));
+        v
+    }
+
     /// Work vectors for [`Amg::apply`].
     pub fn workspace(&self) -> AmgWork {
         let sizes: Vec<usize> = self
@@ -254,18 +263,22 @@ impl Amg {
                 .sum();
             x[i] = (b[i] - s) / l[i * n + i];
         }
+        // L^T x = y by rows of L (column sweeps of L^T): contiguous, where reading L^T's rows
+        // would stride through the factor.
         for i in (0..n).rev() {
-            let mut s = x[i];
-            for k in i + 1..n {
-                s -= l[k * n + i] * x[k];
+            x[i] /= l[i * n + i];
+            let xi = x[i];
+            for (xk, lik) in x[..i].iter_mut().zip(&l[i * n..i * n + i]) {
+                *xk -= lik * xi;
             }
-            x[i] = s / l[i * n + i];
         }
     }
 }
 
-/// Rows per block of the hybrid Gauss-Seidel sweep, at least.
-const GS_BLOCK_MIN: usize = 2048;
+/// Rows per block of the hybrid Gauss-Seidel sweep, at least. Measured on the 0.02 m dam break
+/// (4.7k unknowns): two blocks of 2.4k made the solve 20 % slower than one serial sweep (the
+/// fork costs more than half a sweep, and the blocks weaken the smoother).
+const GS_BLOCK_MIN: usize = 8192;
 
 /// Row blocks for a smoothing sweep: one per worker thread (fewer for small levels). The blocks
 /// depend only on the size and the thread count, so results do too.

@@ -9,9 +9,9 @@ use sprs::CsMat;
 
 /// Rows of one parallel task.
 pub(crate) const BLOCK: usize = 512;
-/// Below this many stored entries everything runs on the calling thread (a rayon wake-up costs
-/// more than the arithmetic).
-pub(crate) const PARALLEL_MIN_NNZ: usize = 40_000;
+/// Below this many stored entries everything runs on the calling thread (a rayon fork costs
+/// more than the arithmetic: 40k made the 0.02 m dam-break solve 20 % slower than 150k).
+pub(crate) const PARALLEL_MIN_NNZ: usize = 150_000;
 
 #[derive(Clone, Debug, Default)]
 pub struct Csr {
