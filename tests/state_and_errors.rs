@@ -27,6 +27,7 @@ fn fingerprint(s: &Solver) -> Vec<u64> {
         .flat_map(|v| [v.x.to_bits(), v.y.to_bits()])
         .chain(p.pressure.iter().map(|x| x.to_bits()))
         .chain(s.measure().sensor_pressure.iter().map(|x| x.to_bits()))
+        .chain(p.id.iter().map(|&i| i as u64))
         .collect()
 }
 

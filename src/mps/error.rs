@@ -8,6 +8,7 @@ pub enum SolverError {
     /// A NaN or infinity appeared in a particle quantity.
     NonFinite {
         quantity: &'static str,
+        /// The particle's id (its number when the scene was built).
         particle: usize,
         time: f64,
     },
@@ -19,6 +20,7 @@ pub enum SolverError {
     },
     /// A fluid particle left the tank through a wall.
     ParticleEscaped {
+        /// The particle's id (its number when the scene was built).
         particle: usize,
         tank_x: f64,
         tank_z: f64,

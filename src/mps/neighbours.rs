@@ -80,6 +80,14 @@ impl CellGrid {
     }
 }
 
+/// The indices of `pos` in cell order (square cells of side `cell`, row by row, by index
+/// inside a cell): stored in this order, particles that are neighbours in space are close in
+/// memory, so the pair loops and the pressure matrix read from cache.
+pub fn cell_order(pos: &[Vec2], cell: f64) -> Vec<u32> {
+    assert!(pos.len() < u32::MAX as usize);
+    CellGrid::build(pos, cell).sorted
+}
+
 /// Neighbours within `radius` (excluding self) of particles `0..n_query`, among all of `pos`.
 ///
 /// Panics only if the particle count exceeds u32 (prevented by the scene's particle limit).

@@ -14,7 +14,9 @@ pub enum Kind {
     Dummy = 2,
 }
 
-/// All particles of a scene. Indices are stable for the whole run.
+/// All particles of a scene. Wall and dummy indices are stable for the whole run; the solver
+/// re-sorts the fluid particles by cell now and then (memory locality), so a fluid particle is
+/// known by its `id`, not by its index.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Particles {
     /// Inertial positions [m].
@@ -23,6 +25,8 @@ pub struct Particles {
     pub velocity: Vec<Vec2>,
     /// Gauge pressure [Pa] (0 for dummies).
     pub pressure: Vec<f64>,
+    /// Number of the particle when the scene was built (a permutation of 0..len).
+    pub id: Vec<u32>,
     /// Number of fluid particles (indices 0..n_fluid).
     pub n_fluid: usize,
     /// Number of wall-layer particles (indices n_fluid..n_fluid + n_wall).
@@ -57,6 +61,19 @@ impl Particles {
         } else {
             Kind::Dummy
         }
+    }
+
+    /// Puts fluid particle `order[k]` at index k (`order` a permutation of 0..n_fluid).
+    pub(crate) fn permute_fluid(&mut self, order: &[u32]) {
+        debug_assert_eq!(order.len(), self.n_fluid);
+        fn apply<T: Copy>(v: &mut [T], order: &[u32]) {
+            let moved: Vec<T> = order.iter().map(|&o| v[o as usize]).collect();
+            v[..moved.len()].copy_from_slice(&moved);
+        }
+        apply(&mut self.position, order);
+        apply(&mut self.velocity, order);
+        apply(&mut self.pressure, order);
+        apply(&mut self.id, order);
     }
 
     /// Tank-frame home position of boundary particle `i` (i >= n_fluid).

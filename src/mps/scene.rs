@@ -346,6 +346,7 @@ impl SceneConfig {
             velocity: vec![Vec2::zeros(); n],
             pressure: vec![0.0; n],
             position,
+            id: (0..n as u32).collect(),
             n_fluid,
             n_wall,
             boundary_home,

@@ -165,6 +165,10 @@ pub struct Solver {
     pub(crate) pool: Arc<rayon::ThreadPool>,
 }
 
+/// Sub-steps between two re-sorts of the fluid particles by cell. Sorting costs about one pair
+/// loop; in between, particles drift a few spacings at most, so the order stays local.
+const SORT_INTERVAL: u64 = 20;
+
 /// Result of a sub-step before it is committed.
 struct SubstepResult {
     position: Vec<Vec2>,
@@ -364,6 +368,9 @@ impl Solver {
             if remaining <= 1e-12 * t_end.abs().max(1.0) {
                 break;
             }
+            if self.substeps_total.is_multiple_of(SORT_INTERVAL) {
+                self.sort_fluid_by_cell();
+            }
             let dt_limit = self.stable_dt();
             let pieces = (remaining / dt_limit).ceil().max(1.0);
             let mut dt = remaining / pieces;
@@ -470,6 +477,30 @@ impl Solver {
             .zip(&p.velocity[..p.n_fluid])
             .map(|(x, u)| (u - kin.velocity_at_inertial(*x, pivot)).norm())
             .reduce(|| 0.0, f64::max)
+    }
+
+    /// Stores the fluid particles in cell order (the neighbour search's cells): neighbours in
+    /// space become neighbours in memory, for every pair loop and the pressure matrix.
+    fn sort_fluid_by_cell(&mut self) {
+        let n_f = self.particles.n_fluid;
+        let cell = self.lattice.re + self.skin() * self.scene.spacing;
+        let order = neighbours::cell_order(&self.particles.position[..n_f], cell);
+        if order.iter().enumerate().all(|(k, &o)| k == o as usize) {
+            return;
+        }
+        self.particles.permute_fluid(&order);
+        let moved: Vec<f64> = order
+            .iter()
+            .map(|&o| self.density_number[o as usize])
+            .collect();
+        self.density_number[..n_f].copy_from_slice(&moved);
+        if let Some(mg) = &self.ppe_multigrid {
+            let mut new_index: Vec<u32> = (0..self.density_number.len() as u32).collect();
+            for (k, &o) in order.iter().enumerate() {
+                new_index[o as usize] = k as u32;
+            }
+            self.ppe_multigrid = Some(mg.renumbered(&new_index));
+        }
     }
 
     /// Neighbour-list skin over l0: pairs may close in by this much within a sub-step.
@@ -722,7 +753,7 @@ impl Solver {
                         0.0,
                         Some(SolverError::NonFinite {
                             quantity: "position",
-                            particle: i,
+                            particle: p.id[i] as usize,
                             time: t_next,
                         }),
                     );
@@ -733,7 +764,7 @@ impl Solver {
                         0.0,
                         Some(SolverError::NonFinite {
                             quantity: "velocity",
-                            particle: i,
+                            particle: p.id[i] as usize,
                             time: t_next,
                         }),
                     );
@@ -744,7 +775,7 @@ impl Solver {
                         0.0,
                         Some(SolverError::NonFinite {
                             quantity: "pressure",
-                            particle: i,
+                            particle: p.id[i] as usize,
                             time: t_next,
                         }),
                     );
@@ -756,7 +787,7 @@ impl Solver {
                     || q_new.y < -l_half
                     || q_new.y > sc.tank_height + l_half;
                 let err = outside.then(|| SolverError::ParticleEscaped {
-                    particle: i,
+                    particle: p.id[i] as usize,
                     tank_x: q_new.x,
                     tank_z: q_new.y,
                     time: t_next,
@@ -883,4 +914,95 @@ fn sensor_particles(scene: &SceneConfig, p: &Particles) -> Vec<Vec<u32>> {
                 .collect()
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mps::kinematics::Harmonic;
+    use crate::mps::kinematics::TankPose;
+
+    #[test]
+    fn sorting_by_cell_only_relabels_the_particles() {
+        let scene = SceneConfig {
+            spacing: 0.02,
+            ..Default::default()
+        };
+        let l0 = scene.spacing;
+        let mut s = Solver::new(scene, SolverSettings::default()).unwrap();
+        let sway = Harmonic {
+            amplitude: TankPose::new(0.03, 0.0, 0.0),
+            omega: 6.0,
+            ramp: 0.2,
+        };
+        s.advance_to(0.5, &sway).unwrap();
+        // Scramble the order so that the sort has work to do.
+        let n_f = s.particles.n_fluid;
+        let reversed: Vec<u32> = (0..n_f as u32).rev().collect();
+        let mut before = s.clone();
+        before.particles.permute_fluid(&reversed);
+        let rev_d: Vec<f64> = reversed
+            .iter()
+            .map(|&o| before.density_number[o as usize])
+            .collect();
+        before.density_number[..n_f].copy_from_slice(&rev_d);
+        before.ppe_multigrid = None;
+        let mut after = before.clone();
+        after.sort_fluid_by_cell();
+        let by_id = |s: &Solver| {
+            let p = &s.particles;
+            let mut v: Vec<(u32, [u64; 5], u64)> = (0..p.len())
+                .map(|i| {
+                    let d = s.density_number.get(i).map_or(0, |d| d.to_bits());
+                    (
+                        p.id[i],
+                        [
+                            p.position[i].x.to_bits(),
+                            p.position[i].y.to_bits(),
+                            p.velocity[i].x.to_bits(),
+                            p.velocity[i].y.to_bits(),
+                            p.pressure[i].to_bits(),
+                        ],
+                        d,
+                    )
+                })
+                .collect();
+            v.sort();
+            v
+        };
+        assert_eq!(by_id(&before), by_id(&after));
+        assert_ne!(
+            before.particles.id, after.particles.id,
+            "the sort moved nothing"
+        );
+        // Cell order: consecutive fluid particles are mostly close in space.
+        let p = &after.particles;
+        let near = (1..n_f)
+            .filter(|&k| (p.position[k] - p.position[k - 1]).norm() < 3.0 * l0)
+            .count();
+        assert!(
+            near as f64 > 0.8 * n_f as f64,
+            "{near} of {n_f} close to their predecessor"
+        );
+        // The kept hierarchy follows its particles.
+        s.advance_to(0.52, &sway).unwrap();
+        let kept = s.ppe_multigrid.clone().expect("a kept hierarchy");
+        let ids_before: Vec<u32> = kept
+            .source()
+            .particle_of
+            .iter()
+            .map(|&i| s.particles.id[i as usize])
+            .collect();
+        s.sort_fluid_by_cell();
+        let kept = s.ppe_multigrid.clone().expect("still kept");
+        let ids_after: Vec<u32> = kept
+            .source()
+            .particle_of
+            .iter()
+            .map(|&i| s.particles.id[i as usize])
+            .collect();
+        assert_eq!(ids_before, ids_after);
+        // And the run goes on.
+        s.advance_to(0.6, &sway).unwrap();
+    }
 }

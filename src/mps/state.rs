@@ -11,7 +11,8 @@ use std::fmt;
 
 const MAGIC: &[u8; 8] = b"MPSTANK1";
 /// 2: the kept multigrid hierarchy's source matrix and counters follow the report.
-const VERSION: u32 = 2;
+/// 3: particle ids follow the pressures (fluid particles are re-sorted by cell).
+const VERSION: u32 = 3;
 
 /// Why bytes could not be restored.
 #[derive(Clone, Debug, PartialEq)]
@@ -173,6 +174,28 @@ impl Reader<'_> {
             source, uses, first, last,
         )))
     }
+    /// Particle ids: fluid ids a permutation of 0..n_fluid, boundary ids their own index.
+    fn ids(&mut self, n: usize, n_fluid: usize) -> Result<Vec<u32>, StateError> {
+        self.len(n, "particle ids")?;
+        let mut seen = vec![false; n_fluid];
+        (0..n)
+            .map(|k| {
+                let b = self.take(4)?;
+                let id = u32::from_le_bytes(b.try_into().map_err(|_| StateError("id".into()))?);
+                let fine = if k < n_fluid {
+                    (id as usize) < n_fluid && !std::mem::replace(&mut seen[id as usize], true)
+                } else {
+                    id as usize == k
+                };
+                if !fine {
+                    return Err(StateError(format!(
+                        "particle ids: {id} at {k} is not a permutation"
+                    )));
+                }
+                Ok(id)
+            })
+            .collect()
+    }
     fn vecs(&mut self, expected: usize, what: &str) -> Result<Vec<Vec2>, StateError> {
         let n = self.len(expected, what)?;
         (0..n)
@@ -226,6 +249,7 @@ impl Solver {
         w.vecs(&p.position);
         w.vecs(&p.velocity);
         w.f64s(&p.pressure);
+        w.u32s(&p.id);
         w.f64s(&self.density_number);
         let l = &self.last;
         w.u64(l.substeps as u64);
@@ -281,6 +305,7 @@ impl Solver {
         let position = r.vecs(n, "positions")?;
         let velocity = r.vecs(n, "velocities")?;
         let pressure = r.f64s(n, "pressures")?;
+        let id = r.ids(n, self.particles.n_fluid)?;
         let density_number = r.f64s(self.density_number.len(), "number densities")?;
         let ns = self.sensor_particles.len();
         let mut last = AdvanceReport {
@@ -307,9 +332,38 @@ impl Solver {
         self.particles.position = position;
         self.particles.velocity = velocity;
         self.particles.pressure = pressure;
+        self.particles.id = id;
         self.density_number = density_number;
         self.last = last;
         self.ppe_multigrid = multigrid;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mps::{SceneConfig, SolverSettings};
+
+    #[test]
+    fn particle_ids_that_are_not_a_permutation_are_refused() {
+        let scene = SceneConfig {
+            spacing: 0.05,
+            ..Default::default()
+        };
+        let s = Solver::new(scene, SolverSettings::default()).unwrap();
+        let good = s.to_bytes();
+        let n = s.particles.len();
+        // magic, version, scene, time and step count, three poses, positions, velocities,
+        // pressures, then the ids' length prefix.
+        let at =
+            8 + 4 + (8 + 8 * fingerprint(&s).len()) + 16 + 72 + 2 * (8 + 16 * n) + (8 + 8 * n) + 8;
+        assert_eq!(good[at..at + 4], 0u32.to_le_bytes(), "layout");
+        let mut bad = good.clone();
+        bad.copy_within(at + 4..at + 8, at); // first fluid id duplicates the second
+        let mut t = s.clone();
+        let err = t.restore_bytes(&bad).unwrap_err();
+        assert!(err.0.contains("particle ids"), "{err}");
+        t.restore_bytes(&good).unwrap();
     }
 }

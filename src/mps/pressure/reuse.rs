@@ -94,6 +94,32 @@ impl FrozenMultigrid {
         &self.source
     }
 
+    /// The same hierarchy after the particles were renumbered: particle `i` is now
+    /// `new_index[i]` (a permutation of the pressure-carrying particles).
+    pub fn renumbered(&self, new_index: &[u32]) -> Self {
+        debug_assert_eq!(new_index.len(), self.source.n_pressure);
+        let mut unknown_of = vec![NOT_UNKNOWN; self.unknown_of.len()];
+        for (old, &u) in self.unknown_of.iter().enumerate() {
+            unknown_of[new_index[old] as usize] = u;
+        }
+        let source = Source {
+            matrix: self.source.matrix.clone(),
+            particle_of: self
+                .source
+                .particle_of
+                .iter()
+                .map(|&i| new_index[i as usize])
+                .collect(),
+            n_pressure: self.source.n_pressure,
+        };
+        Self {
+            amg: Arc::clone(&self.amg),
+            unknown_of: Arc::new(unknown_of),
+            source: Arc::new(source),
+            ..*self
+        }
+    }
+
     /// Whether the next solve should build a new hierarchy instead.
     pub fn is_stale(&self, n_pressure: usize) -> bool {
         self.uses >= MAX_USES
