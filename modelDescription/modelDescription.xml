@@ -85,6 +85,9 @@
     <ScalarVariable name="solver.courant" valueReference="12" description="Courant number of the sub-step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.01" max="2" start="0.2"/>
     </ScalarVariable>
+    <ScalarVariable name="solver.threads" valueReference="14" description="Worker threads of this instance (0 = one per core); results are bit-identical for a given count" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="sensor[1].x" valueReference="100" description="Sensor position on a wall, tank frame x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
@@ -268,7 +271,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="37"/>
       <Unknown index="38"/>
       <Unknown index="39"/>
       <Unknown index="40"/>
@@ -305,9 +307,9 @@
       <Unknown index="71"/>
       <Unknown index="72"/>
       <Unknown index="73"/>
+      <Unknown index="74"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="37"/>
       <Unknown index="38"/>
       <Unknown index="39"/>
       <Unknown index="40"/>
@@ -344,6 +346,7 @@
       <Unknown index="71"/>
       <Unknown index="72"/>
       <Unknown index="73"/>
+      <Unknown index="74"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

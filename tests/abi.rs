@@ -13,6 +13,7 @@ const ERROR: c_int = 3;
 const VR_DEPTH: u32 = 4;
 const VR_MOTION_X: u32 = 200;
 const VR_FORCE_X: u32 = 330;
+const VR_THREADS: u32 = 14;
 
 type Instantiate = unsafe extern "C" fn(
     *const c_char,
@@ -28,6 +29,7 @@ type Setup = unsafe extern "C" fn(Fmi2Component, c_int, f64, f64, c_int, f64) ->
 type DoStep = unsafe extern "C" fn(Fmi2Component, f64, f64, c_int) -> c_int;
 type GetReal = unsafe extern "C" fn(Fmi2Component, *const u32, usize, *mut f64) -> c_int;
 type SetReal = unsafe extern "C" fn(Fmi2Component, *const u32, usize, *const f64) -> c_int;
+type SetInteger = unsafe extern "C" fn(Fmi2Component, *const u32, usize, *const c_int) -> c_int;
 type GetState = unsafe extern "C" fn(Fmi2Component, *mut Fmi2FmuState) -> c_int;
 type SetState = unsafe extern "C" fn(Fmi2Component, Fmi2FmuState) -> c_int;
 type StateSize = unsafe extern "C" fn(Fmi2Component, Fmi2FmuState, *mut usize) -> c_int;
@@ -202,6 +204,15 @@ fn bad_calls_return_error_and_log_why() {
             ERROR
         );
         assert!(logged(&sink, "non-finite"));
+        // A thread count out of range is refused and named; a good one is taken.
+        let set_integer = fmu.sym::<SetInteger>("fmi2SetInteger");
+        assert_eq!(set_integer(c, &VR_THREADS, 1, &-1), ERROR);
+        assert!(
+            logged(&sink, "solver.threads"),
+            "{:?}",
+            sink.lock().unwrap()
+        );
+        assert_eq!(set_integer(c, &VR_THREADS, 1, &1), OK);
         // A bad parameter is reported at ExitInitializationMode, naming the parameter.
         assert_eq!(fmu.sym::<SetReal>("fmi2SetReal")(c, &VR_DEPTH, 1, &5.0), OK);
         assert_eq!(

@@ -34,6 +34,9 @@ const VR_PIVOT_Z: u32 = 10;
 const VR_SPACING: u32 = 11;
 const VR_COURANT: u32 = 12;
 const VR_SCHEME: u32 = 13;
+const VR_THREADS: u32 = 14;
+/// Most worker threads an instance may ask for.
+const MAX_THREADS: i32 = 256;
 const VR_SENSOR_POS: u32 = 100; // sensor[k].x = 100 + 2(k-1), .z = 101 + 2(k-1)
 const VR_GAUGE_POS: u32 = 120; // gauge[k].x = 120 + k - 1
 const VR_MOTION: u32 = 200; // x, z, theta
@@ -143,6 +146,12 @@ pub fn model_info() -> ModelInfo {
             "Courant number of the sub-step",
         )
         .with_range(0.01, 2.0),
+        Variable::integer_parameter(
+            "solver.threads",
+            VR_THREADS,
+            0,
+            "Worker threads of this instance (0 = one per core); results are bit-identical for a given count",
+        ),
     ];
     for k in 0..N_SENSORS {
         let (x, z) = (if k < 4 { 0.0 } else { d.tank_length }, SENSOR_Z[k % 4]);
@@ -338,6 +347,7 @@ pub struct MpsTank {
     scene: SceneConfig,
     scheme: i32,
     courant: f64,
+    threads: i32,
     input: [f64; 3],
     /// First and second derivatives set for the next step (None = not given).
     derivative: [[Option<f64>; 2]; 3],
@@ -362,6 +372,7 @@ impl MpsTank {
             scene,
             scheme: 1,
             courant: 0.2,
+            threads: 0,
             input: [0.0; 3],
             derivative: [[None; 2]; 3],
             history: Vec::new(),
@@ -380,6 +391,7 @@ impl MpsTank {
         SolverSettings {
             scheme: SchemeOptions::of(scheme),
             courant: self.courant,
+            threads: self.threads.max(0) as usize,
             ..Default::default()
         }
     }
@@ -558,6 +570,7 @@ impl CoSimModel for MpsTank {
     fn get_integer(&self, vr: u32) -> i32 {
         match vr {
             VR_SCHEME => self.scheme,
+            VR_THREADS => self.threads,
             VR_FLUID_PARTICLES => self.measured.as_ref().map_or(0, |m| m.fluid_inside as i32),
             VR_SUBSTEPS => self
                 .solver
@@ -578,6 +591,13 @@ impl CoSimModel for MpsTank {
             }
             VR_SCHEME => Err(format!(
                 "solver.scheme must be 0 (standard) or 1 (improved), got {value}"
+            )),
+            VR_THREADS if (0..=MAX_THREADS).contains(&value) => {
+                self.threads = value;
+                Ok(())
+            }
+            VR_THREADS => Err(format!(
+                "solver.threads must be 0 (one per core) to {MAX_THREADS}, got {value}"
             )),
             _ => Err(format!("value reference {vr} cannot be set")),
         }
