@@ -139,9 +139,18 @@ pub fn build(pos: &[Vec2], n_query: usize, radius: f64) -> NeighbourList {
 /// The neighbours inside re of every queried particle with their offset r_ij = x_j - x_i,
 /// distance and weight, computed once per configuration. A sub-step applies six operators to
 /// the same positions; the skin list has about twice as many candidates as re holds, so
-/// filtering and weighing them once instead of in every operator halves the pair work.
+/// filtering and weighing them once instead of in every operator halves the pair work. Stored
+/// in the chunks of `CHUNK` particles that built them (in parallel): joining them into one
+/// array would copy every pair once more.
 #[derive(Clone, Debug, Default)]
 pub struct Pairs {
+    chunks: Vec<PairChunk>,
+}
+
+/// The pairs of particles `c * CHUNK..(c + 1) * CHUNK`.
+#[derive(Clone, Debug, Default)]
+struct PairChunk {
+    /// `start[k]..start[k + 1]` indexes the pair arrays for the chunk's k-th particle.
     start: Vec<u32>,
     index: Vec<u32>,
     offset: Vec<Vec2>,
@@ -149,30 +158,36 @@ pub struct Pairs {
     weight: Vec<f64>,
 }
 
-/// One chunk of [`Pairs`]: counts per particle, then the pair arrays.
-type PairChunk = (Vec<u32>, Vec<u32>, Vec<Vec2>, Vec<f64>, Vec<f64>);
+impl PairChunk {
+    fn with_capacity(particles: usize) -> Self {
+        let cap = particles * 14;
+        let mut start = Vec::with_capacity(particles + 1);
+        start.push(0);
+        Self {
+            start,
+            index: Vec::with_capacity(cap),
+            offset: Vec::with_capacity(cap),
+            distance: Vec::with_capacity(cap),
+            weight: Vec::with_capacity(cap),
+        }
+    }
 
-fn empty_chunk(particles: usize) -> PairChunk {
-    let cap = particles * 14;
-    (
-        Vec::with_capacity(particles),
-        Vec::with_capacity(cap),
-        Vec::with_capacity(cap),
-        Vec::with_capacity(cap),
-        Vec::with_capacity(cap),
-    )
-}
+    #[inline]
+    fn push(&mut self, j: u32, r_ij: Vec2, re: f64) {
+        // Most skin candidates lie outside re: compare squares, take the root only for pairs.
+        let r2 = r_ij.norm_squared();
+        if r2 < re * re {
+            let r = r2.sqrt();
+            self.index.push(j);
+            self.offset.push(r_ij);
+            self.distance.push(r);
+            self.weight.push(weight(r, re));
+        }
+    }
 
-#[inline]
-fn push_pair(chunk: &mut PairChunk, j: u32, r_ij: Vec2, re: f64) {
-    // Most skin candidates lie outside re: compare squares, take the root only for pairs.
-    let r2 = r_ij.norm_squared();
-    if r2 < re * re {
-        let r = r2.sqrt();
-        chunk.1.push(j);
-        chunk.2.push(r_ij);
-        chunk.3.push(r);
-        chunk.4.push(weight(r, re));
+    /// Closes the current particle's pairs.
+    fn end_particle(&mut self) {
+        self.start.push(self.index.len() as u32);
     }
 }
 
@@ -180,57 +195,35 @@ impl Pairs {
     /// Pairs of the particles that `list` was built for, at `position`, inside `re`.
     pub fn build(position: &[Vec2], list: &NeighbourList, re: f64) -> Self {
         let n_query = list.start.len().saturating_sub(1);
-        let chunks: Vec<PairChunk> = (0..n_query.div_ceil(CHUNK))
+        let chunks = (0..n_query.div_ceil(CHUNK))
             .into_par_iter()
             .map(|c| {
                 let range = c * CHUNK..((c + 1) * CHUNK).min(n_query);
-                let mut chunk = empty_chunk(range.len());
+                let mut chunk = PairChunk::with_capacity(range.len());
                 for i in range {
-                    let before = chunk.1.len();
                     let pi = position[i];
                     for &j in list.of(i) {
-                        push_pair(&mut chunk, j, position[j as usize] - pi, re);
+                        chunk.push(j, position[j as usize] - pi, re);
                     }
-                    chunk.0.push((chunk.1.len() - before) as u32);
+                    chunk.end_particle();
                 }
                 chunk
             })
             .collect();
-        Self::concatenate(n_query, chunks)
-    }
-
-    fn concatenate(n_query: usize, chunks: Vec<PairChunk>) -> Self {
-        let total: usize = chunks.iter().map(|c| c.1.len()).sum();
-        let mut pairs = Pairs {
-            start: Vec::with_capacity(n_query + 1),
-            index: Vec::with_capacity(total),
-            offset: Vec::with_capacity(total),
-            distance: Vec::with_capacity(total),
-            weight: Vec::with_capacity(total),
-        };
-        pairs.start.push(0);
-        for (counts, index, offset, distance, weight) in chunks {
-            for c in counts {
-                let last = pairs.start[pairs.start.len() - 1];
-                pairs.start.push(last + c);
-            }
-            pairs.index.extend_from_slice(&index);
-            pairs.offset.extend_from_slice(&offset);
-            pairs.distance.extend_from_slice(&distance);
-            pairs.weight.extend_from_slice(&weight);
-        }
-        pairs
+        Self { chunks }
     }
 
     /// (j, r_ij, r, w) over the neighbours of i inside re, in neighbour-list order.
     #[inline]
     pub fn of(&self, i: usize) -> impl Iterator<Item = (usize, Vec2, f64, f64)> + '_ {
-        let range = self.start[i] as usize..self.start[i + 1] as usize;
-        self.index[range.clone()]
+        let c = &self.chunks[i / CHUNK];
+        let k = i % CHUNK;
+        let range = c.start[k] as usize..c.start[k + 1] as usize;
+        c.index[range.clone()]
             .iter()
-            .zip(&self.offset[range.clone()])
-            .zip(&self.distance[range.clone()])
-            .zip(&self.weight[range])
+            .zip(&c.offset[range.clone()])
+            .zip(&c.distance[range.clone()])
+            .zip(&c.weight[range])
             .map(|(((&j, &r_ij), &r), &w)| (j as usize, r_ij, r, w))
     }
 }
