@@ -113,6 +113,9 @@ fn main() {
         }
     }
     // Where the time of a sub-step goes (ms per sub-step; the phases of StepProfile).
+    if profiles.is_empty() {
+        return;
+    }
     println!(
         "{:<9} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8} {:>10} {:>8}",
         "ms/substep",

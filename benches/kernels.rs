@@ -29,6 +29,15 @@ fn median_ms(reps: usize, mut f: impl FnMut()) -> f64 {
 }
 
 fn main() {
+    // Like the solver, run from a pool worker: a parallel loop started from outside the pool
+    // pays a thread hand-over that would dominate these kernels on a small machine.
+    rayon::ThreadPoolBuilder::new()
+        .build()
+        .expect("thread pool")
+        .install(run);
+}
+
+fn run() {
     println!(
         "{:<7} {:>8} {:>10} {:>12} {:>12} {:>12} {:>12} {:>12}",
         "l0 [m]",
