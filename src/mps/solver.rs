@@ -10,6 +10,9 @@
 //! 6. health checks (finite values, particles inside the tank, displacement within the skin).
 //!
 //! Every failure is a [`SolverError`]; `advance_to` restores the state it started from.
+//!
+//! Every 20 sub-steps the fluid particles are re-stored in cell order (memory locality); a
+//! particle keeps its `id`. All parallel loops run in the solver's own thread pool.
 
 use super::error::SolverError;
 use super::kernel::LatticeConstants;
