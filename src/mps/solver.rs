@@ -988,23 +988,16 @@ mod tests {
             "{near} of {n_f} close to their predecessor"
         );
         // The kept hierarchy follows its particles.
+        // Particle ids of the unknowns the kept hierarchy was built on.
+        let kept_ids = |s: &Solver| -> Vec<u32> {
+            let kept = s.ppe_multigrid.as_ref().expect("a kept hierarchy");
+            let of = &kept.source().particle_of;
+            of.iter().map(|&i| s.particles.id[i as usize]).collect()
+        };
         s.advance_to(0.52, &sway).unwrap();
-        let kept = s.ppe_multigrid.clone().expect("a kept hierarchy");
-        let ids_before: Vec<u32> = kept
-            .source()
-            .particle_of
-            .iter()
-            .map(|&i| s.particles.id[i as usize])
-            .collect();
+        let ids_before = kept_ids(&s);
         s.sort_fluid_by_cell();
-        let kept = s.ppe_multigrid.clone().expect("still kept");
-        let ids_after: Vec<u32> = kept
-            .source()
-            .particle_of
-            .iter()
-            .map(|&i| s.particles.id[i as usize])
-            .collect();
-        assert_eq!(ids_before, ids_after);
+        assert_eq!(ids_before, kept_ids(&s));
         // And the run goes on.
         s.advance_to(0.6, &sway).unwrap();
     }
