@@ -80,7 +80,7 @@ fn main() {
                     Ok(r) => {
                         substeps += r.substeps;
                         iterations += r.ppe_iterations;
-                        profile = profile.plus(&r.profile);
+                        profile.add(&r.profile);
                     }
                     Err(e) => {
                         failure = Some(e);

@@ -66,14 +66,10 @@ impl Particles {
     /// Puts fluid particle `order[k]` at index k (`order` a permutation of 0..n_fluid).
     pub(crate) fn permute_fluid(&mut self, order: &[u32]) {
         debug_assert_eq!(order.len(), self.n_fluid);
-        fn apply<T: Copy>(v: &mut [T], order: &[u32]) {
-            let moved: Vec<T> = order.iter().map(|&o| v[o as usize]).collect();
-            v[..moved.len()].copy_from_slice(&moved);
-        }
-        apply(&mut self.position, order);
-        apply(&mut self.velocity, order);
-        apply(&mut self.pressure, order);
-        apply(&mut self.id, order);
+        permute_prefix(&mut self.position, order);
+        permute_prefix(&mut self.velocity, order);
+        permute_prefix(&mut self.pressure, order);
+        permute_prefix(&mut self.id, order);
     }
 
     /// Tank-frame home position of boundary particle `i` (i >= n_fluid).
@@ -81,4 +77,10 @@ impl Particles {
     pub fn home(&self, i: usize) -> Vec2 {
         self.boundary_home[i - self.n_fluid]
     }
+}
+
+/// Puts `v[order[k]]` at index k for k < order.len(); the rest of `v` stays.
+pub(crate) fn permute_prefix<T: Copy>(v: &mut [T], order: &[u32]) {
+    let moved: Vec<T> = order.iter().map(|&o| v[o as usize]).collect();
+    v[..moved.len()].copy_from_slice(&moved);
 }

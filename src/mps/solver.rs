@@ -19,7 +19,7 @@ use super::kernel::LatticeConstants;
 use super::kinematics::{TankKinematics, TankMotion};
 use super::neighbours::{self, Pairs};
 use super::operators::{self, Operators};
-use super::particles::Particles;
+use super::particles::{self, Particles};
 use super::pressure::pcg::{self, Preconditioner};
 use super::pressure::reuse::FrozenMultigrid;
 use super::pressure::{self, NOT_UNKNOWN};
@@ -92,7 +92,7 @@ pub struct AdvanceReport {
 /// Wall-clock seconds per phase of a sub-step, summed over sub-steps: where the time goes.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct StepProfile {
-    /// Neighbour search (and the start-position pairs for viscosity).
+    /// Neighbour search.
     pub search: f64,
     /// Explicit prediction and collision guard.
     pub predict: f64,
@@ -111,14 +111,8 @@ impl StepProfile {
         self.search + self.predict + self.density + self.assembly + self.solve + self.correction
     }
 
-    /// Field-wise sum.
-    pub fn plus(&self, o: &StepProfile) -> StepProfile {
-        let mut s = *self;
-        s.add(o);
-        s
-    }
-
-    fn add(&mut self, o: &StepProfile) {
+    /// Adds another profile field by field.
+    pub fn add(&mut self, o: &StepProfile) {
         self.search += o.search;
         self.predict += o.predict;
         self.density += o.density;
@@ -486,17 +480,18 @@ impl Solver {
     /// space become neighbours in memory, for every pair loop and the pressure matrix.
     fn sort_fluid_by_cell(&mut self) {
         let n_f = self.particles.n_fluid;
-        let cell = self.lattice.re + self.skin() * self.scene.spacing;
-        let order = neighbours::cell_order(&self.particles.position[..n_f], cell);
+        let order = neighbours::cell_order(&self.particles.position[..n_f], self.search_radius());
         if order.iter().enumerate().all(|(k, &o)| k == o as usize) {
             return;
         }
-        self.particles.permute_fluid(&order);
-        let moved: Vec<f64> = order
-            .iter()
-            .map(|&o| self.density_number[o as usize])
-            .collect();
-        self.density_number[..n_f].copy_from_slice(&moved);
+        self.permute_fluid(&order);
+    }
+
+    /// Puts fluid particle `order[k]` at index k, with everything stored per particle: the
+    /// particles, their number densities and the kept hierarchy's map.
+    fn permute_fluid(&mut self, order: &[u32]) {
+        self.particles.permute_fluid(order);
+        particles::permute_prefix(&mut self.density_number, order);
         if let Some(mg) = &self.ppe_multigrid {
             let mut new_index: Vec<u32> = (0..self.density_number.len() as u32).collect();
             for (k, &o) in order.iter().enumerate() {
@@ -509,6 +504,11 @@ impl Solver {
     /// Neighbour-list skin over l0: pairs may close in by this much within a sub-step.
     fn skin(&self) -> f64 {
         (2.5 * self.settings.courant).max(0.5)
+    }
+
+    /// Radius of the neighbour lists (and side of the search cells): re plus the skin.
+    fn search_radius(&self) -> f64 {
+        self.lattice.re + self.skin() * self.scene.spacing
     }
 
     fn substep(&self, dt: f64, motion: &dyn TankMotion) -> Result<SubstepResult, SubstepFailure> {
@@ -526,8 +526,7 @@ impl Solver {
         }
         let pivot = sc.pivot;
         let skin = self.skin() * l0;
-        let radius = self.lattice.re + skin;
-        let list = neighbours::build(&p.position, n_a, radius);
+        let list = neighbours::build(&p.position, n_a, self.search_radius());
 
         clock.lap(&mut profile.search);
 
@@ -943,13 +942,7 @@ mod tests {
         let n_f = s.particles.n_fluid;
         let reversed: Vec<u32> = (0..n_f as u32).rev().collect();
         let mut before = s.clone();
-        before.particles.permute_fluid(&reversed);
-        let rev_d: Vec<f64> = reversed
-            .iter()
-            .map(|&o| before.density_number[o as usize])
-            .collect();
-        before.density_number[..n_f].copy_from_slice(&rev_d);
-        before.ppe_multigrid = None;
+        before.permute_fluid(&reversed);
         let mut after = before.clone();
         after.sort_fluid_by_cell();
         let by_id = |s: &Solver| {

@@ -198,15 +198,6 @@ impl Amg {
         self.levels.first().map_or(self.coarse_n, |l| l.a.rows)
     }
 
-    /// (rows, stored entries) of every level's matrix, the finest first, then the coarsest's
-    /// rows (dense).
-    pub fn level_sizes(&self) -> Vec<(usize, usize)> {
-        let mut v: Vec<(usize, usize)> =
-            self.levels.iter().map(|l| (l.a.rows, l.a.nnz())).collect();
-        v.push((self.coarse_n, self.coarse_n * self.coarse_n));
-        v
-    }
-
     /// Work vectors for [`Amg::apply`].
     pub fn workspace(&self) -> AmgWork {
         let sizes: Vec<usize> = self

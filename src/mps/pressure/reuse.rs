@@ -36,6 +36,17 @@ pub struct Source {
     pub n_pressure: usize,
 }
 
+impl Source {
+    /// Unknown at build time of each pressure-carrying particle (NOT_UNKNOWN for none).
+    fn unknown_of(&self) -> Vec<u32> {
+        let mut unknown_of = vec![NOT_UNKNOWN; self.n_pressure];
+        for (u, &i) in self.particle_of.iter().enumerate() {
+            unknown_of[i as usize] = u as u32;
+        }
+        unknown_of
+    }
+}
+
 #[derive(Clone)]
 pub struct FrozenMultigrid {
     amg: Arc<Amg>,
@@ -76,13 +87,9 @@ impl FrozenMultigrid {
 
     /// Rebuilds a hierarchy with its counters (a restored state).
     pub fn from_source(source: Source, uses: u32, first: usize, last: usize) -> Self {
-        let mut unknown_of = vec![NOT_UNKNOWN; source.n_pressure];
-        for (u, &i) in source.particle_of.iter().enumerate() {
-            unknown_of[i as usize] = u as u32;
-        }
         Self {
             amg: Arc::new(Amg::new(&source.matrix)),
-            unknown_of: Arc::new(unknown_of),
+            unknown_of: Arc::new(source.unknown_of()),
             source: Arc::new(source),
             uses,
             first_iterations: first,
@@ -98,10 +105,6 @@ impl FrozenMultigrid {
     /// `new_index[i]` (a permutation of the pressure-carrying particles).
     pub fn renumbered(&self, new_index: &[u32]) -> Self {
         debug_assert_eq!(new_index.len(), self.source.n_pressure);
-        let mut unknown_of = vec![NOT_UNKNOWN; self.unknown_of.len()];
-        for (old, &u) in self.unknown_of.iter().enumerate() {
-            unknown_of[new_index[old] as usize] = u;
-        }
         let source = Source {
             matrix: self.source.matrix.clone(),
             particle_of: self
@@ -114,7 +117,7 @@ impl FrozenMultigrid {
         };
         Self {
             amg: Arc::clone(&self.amg),
-            unknown_of: Arc::new(unknown_of),
+            unknown_of: Arc::new(source.unknown_of()),
             source: Arc::new(source),
             ..*self
         }
