@@ -6,8 +6,8 @@
 //! MPS_BENCH_SPACINGS picks the spacings (comma-separated), MPS_BENCH_SCHEMES one scheme
 //! (standard or improved), MPS_BENCH_PRECONDITIONER the PCG preconditioner (ic or amg),
 //! MPS_BENCH_COURANT the Courant number (default 0.2, the solver's default), MPS_BENCH_TOLERANCE
-//! the PCG tolerance (default 1e-6). A run that fails
-//! (the solver's typed error) prints FAILED with the error instead of its timing.
+//! the PCG tolerance (default 1e-6). A run that fails (the solver's typed error) prints FAILED
+//! with the error instead of its timing.
 
 use mps_tank::mps::kinematics::AtRest;
 use mps_tank::mps::pressure::pcg::Preconditioner;
@@ -17,6 +17,11 @@ use mps_tank::mps::{
 use std::time::Instant;
 
 mod common;
+
+/// The scheme's name as the rows print it.
+fn label(scheme: PressureScheme) -> String {
+    format!("{scheme:?}").to_lowercase()
+}
 
 fn main() {
     let seconds: f64 = std::env::var("MPS_BENCH_SECONDS")
@@ -93,7 +98,7 @@ fn main() {
                 // A configuration that breaks is a result too: say where, keep benchmarking.
                 println!(
                     "{:<9} {:>7} {:>8} FAILED after {substeps} sub-steps: {e}",
-                    format!("{scheme:?}").to_lowercase(),
+                    label(scheme),
                     l0,
                     s.particles().n_fluid,
                 );
@@ -101,7 +106,7 @@ fn main() {
             }
             println!(
                 "{:<9} {:>7} {:>8} {:>12.2} {:>9} {:>10.1} {:>14.2}",
-                format!("{scheme:?}").to_lowercase(),
+                label(scheme),
                 l0,
                 s.particles().n_fluid,
                 wall / seconds,
@@ -132,7 +137,7 @@ fn main() {
         let ms = |x: f64| 1e3 * x / substeps.max(1) as f64;
         println!(
             "{:<9} {:>7} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>10.2} {:>8.2}",
-            format!("{scheme:?}").to_lowercase(),
+            label(scheme),
             l0,
             ms(p.search),
             ms(p.predict),
