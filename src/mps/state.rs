@@ -105,6 +105,22 @@ impl Reader<'_> {
             b.try_into().map_err(|_| StateError("bad u64".into()))?,
         ))
     }
+    fn u32(&mut self) -> Result<u32, StateError> {
+        let b = self.take(4)?;
+        Ok(u32::from_le_bytes(
+            b.try_into().map_err(|_| StateError("bad u32".into()))?,
+        ))
+    }
+    /// A length-prefixed run of 8-byte values, its length bounded by the bytes left.
+    fn eight_byte_values<T>(
+        &mut self,
+        what: &str,
+        mut read: impl FnMut(&mut Self) -> Result<T, StateError>,
+    ) -> Result<Vec<T>, StateError> {
+        let rest = self.bytes.len() - self.at;
+        let count = self.len_at_most(rest / 8, what)?;
+        (0..count).map(|_| read(self)).collect()
+    }
     fn len(&mut self, expected: usize, what: &str) -> Result<usize, StateError> {
         let n = self.u64()? as usize;
         if n != expected {
@@ -140,29 +156,17 @@ impl Reader<'_> {
         let n = self.len_at_most(n_pressure, "multigrid unknowns")?;
         let particle_of = (0..n)
             .map(|_| {
-                let b = self.take(4)?;
-                let i = u32::from_le_bytes(b.try_into().map_err(|_| bad("index"))?);
+                let i = self.u32()?;
                 if i as usize >= n_pressure {
                     return Err(bad("particle index out of range"));
                 }
                 Ok(i)
             })
             .collect::<Result<Vec<u32>, StateError>>()?;
-        let rest = self.bytes.len() - self.at;
-        let count = self.len_at_most(rest / 8, "multigrid row pointers")?;
-        let indptr = (0..count)
-            .map(|_| Ok(self.u64()? as usize))
-            .collect::<Result<Vec<usize>, StateError>>()?;
-        let rest = self.bytes.len() - self.at;
-        let count = self.len_at_most(rest / 8, "multigrid columns")?;
-        let indices = (0..count)
-            .map(|_| Ok(self.u64()? as usize))
-            .collect::<Result<Vec<usize>, StateError>>()?;
-        let rest = self.bytes.len() - self.at;
-        let count = self.len_at_most(rest / 8, "multigrid values")?;
-        let data = (0..count)
-            .map(|_| self.f64())
-            .collect::<Result<Vec<f64>, StateError>>()?;
+        let index = |r: &mut Self| Ok(r.u64()? as usize);
+        let indptr = self.eight_byte_values("multigrid row pointers", index)?;
+        let indices = self.eight_byte_values("multigrid columns", index)?;
+        let data = self.eight_byte_values("multigrid values", Self::f64)?;
         let matrix = CsMat::try_new((n, n), indptr, indices, data)
             .map_err(|e| StateError(format!("multigrid matrix: {}", e.3)))?;
         let source = Source {
@@ -180,8 +184,7 @@ impl Reader<'_> {
         let mut seen = vec![false; n_fluid];
         (0..n)
             .map(|k| {
-                let b = self.take(4)?;
-                let id = u32::from_le_bytes(b.try_into().map_err(|_| StateError("id".into()))?);
+                let id = self.u32()?;
                 let fine = if k < n_fluid {
                     (id as usize) < n_fluid && !std::mem::replace(&mut seen[id as usize], true)
                 } else {
