@@ -46,8 +46,15 @@ fn main() {
         rayon::current_num_threads()
     );
     println!(
-        "{:<9} {:>7} {:>8} {:>12} {:>9} {:>10} {:>14}",
-        "scheme", "l0 [m]", "fluid", "wall s/sim s", "substeps", "PCG it/st", "us/particle-st"
+        "{:<9} {:>7} {:>8} {:>12} {:>9} {:>10} {:>14} {:>13}",
+        "scheme",
+        "l0 [m]",
+        "fluid",
+        "wall s/sim s",
+        "substeps",
+        "PCG it/st",
+        "us/particle-st",
+        "wall contacts"
     );
     let mut profiles = Vec::new();
     for &l0 in &spacings {
@@ -74,7 +81,7 @@ fn main() {
             }
             let mut s = Solver::new(scene, settings).expect("scene");
             let n = s.particles().n_active();
-            let (mut substeps, mut iterations) = (0usize, 0usize);
+            let (mut substeps, mut iterations, mut contacts) = (0usize, 0usize, 0usize);
             let mut profile = StepProfile::default();
             let start = Instant::now();
             let mut t = 0.0;
@@ -85,6 +92,7 @@ fn main() {
                     Ok(r) => {
                         substeps += r.substeps;
                         iterations += r.ppe_iterations;
+                        contacts += r.wall_contacts;
                         profile.add(&r.profile);
                     }
                     Err(e) => {
@@ -105,14 +113,15 @@ fn main() {
                 continue;
             }
             println!(
-                "{:<9} {:>7} {:>8} {:>12.2} {:>9} {:>10.1} {:>14.2}",
+                "{:<9} {:>7} {:>8} {:>12.2} {:>9} {:>10.1} {:>14.2} {:>13}",
                 label(scheme),
                 l0,
                 s.particles().n_fluid,
                 wall / seconds,
                 substeps,
                 iterations as f64 / substeps.max(1) as f64,
-                1e6 * wall / (substeps.max(1) * n) as f64
+                1e6 * wall / (substeps.max(1) * n) as f64,
+                contacts
             );
             profiles.push((scheme, l0, substeps, profile));
         }

@@ -259,6 +259,9 @@
     <ScalarVariable name="solver.ppe_iterations" valueReference="402" description="PCG iterations in the last communication step" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
+    <ScalarVariable name="solver.wall_contacts" valueReference="403" description="Fluid particles put back inside the tank by the wall guard in the last communication step (0 in calm flow; many: impacts too violent for the sub-step, lower solver.courant)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
     <ScalarVariable name="solver.max_courant" valueReference="350" description="Largest Courant number in the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
@@ -308,6 +311,7 @@
       <Unknown index="72"/>
       <Unknown index="73"/>
       <Unknown index="74"/>
+      <Unknown index="75"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="38"/>
@@ -347,6 +351,7 @@
       <Unknown index="72"/>
       <Unknown index="73"/>
       <Unknown index="74"/>
+      <Unknown index="75"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -442,9 +442,11 @@ fn an_unstable_step_is_an_error_with_readable_outputs() {
             fmu.sym::<GetReal>("fmi2GetReal")(c, vrs.as_ptr(), 3, before.as_mut_ptr()),
             OK
         );
-        // The master asks the tank to move 50 m within one 20 ms step: the fluid cannot follow.
+        // The master asks the tank to move 10 000 km within one 20 ms step (a unit error, say):
+        // accelerations of 1e10 g that no sub-step can follow. (A 50 m jump, 1e5 g, runs: the
+        // wall guard keeps the fluid in and the force is -m a within 6 %.)
         assert_eq!(
-            fmu.sym::<SetReal>("fmi2SetReal")(c, &VR_MOTION_X, 1, &50.0),
+            fmu.sym::<SetReal>("fmi2SetReal")(c, &VR_MOTION_X, 1, &1e7),
             OK
         );
         assert_eq!(fmu.sym::<DoStep>("fmi2DoStep")(c, 0.1, 0.02, 1), ERROR);

@@ -72,10 +72,11 @@ fn a_violent_jerk_is_reported_and_the_state_kept() {
     let mut s = Solver::new(scene(), SolverSettings::default()).unwrap();
     s.advance_to(0.05, &sway()).unwrap();
     let before = fingerprint(&s);
-    // The tank is yanked sideways at 200 m/s: the fluid cannot follow and leaves through a wall.
+    // The tank is yanked sideways at 200 km/s: no sub-step can follow. (At 200 m/s the wall
+    // guard keeps the fluid in and the run goes on.)
     let yank = |t: f64| TankKinematics {
-        pose: TankPose::new(200.0 * (t - 0.05).max(0.0), 0.0, 0.0),
-        velocity: TankPose::new(200.0, 0.0, 0.0),
+        pose: TankPose::new(2e5 * (t - 0.05).max(0.0), 0.0, 0.0),
+        velocity: TankPose::new(2e5, 0.0, 0.0),
         acceleration: TankPose::ZERO,
     };
     let err = s.advance_to(0.1, &yank).unwrap_err();

@@ -50,6 +50,7 @@ const VR_MIN_PAIR: u32 = 351;
 const VR_FLUID_PARTICLES: u32 = 400;
 const VR_SUBSTEPS: u32 = 401;
 const VR_PPE_ITERATIONS: u32 = 402;
+const VR_WALL_CONTACTS: u32 = 403;
 const VR_HEALTHY: u32 = 410;
 
 /// Default sensors: four up each side wall of the default 1 m x 0.6 m tank.
@@ -263,6 +264,12 @@ pub fn model_info() -> ModelInfo {
         VR_PPE_ITERATIONS,
         VarType::Integer,
         "PCG iterations in the last communication step",
+    ));
+    v.push(Variable::output(
+        "solver.wall_contacts",
+        VR_WALL_CONTACTS,
+        VarType::Integer,
+        "Fluid particles put back inside the tank by the wall guard in the last communication step (0 in calm flow; many: impacts too violent for the sub-step, lower solver.courant)",
     ));
     v.push(Variable::real_output(
         "solver.max_courant",
@@ -578,6 +585,9 @@ impl CoSimModel for MpsTank {
                 .map_or(0, |s| s.last_report().substeps as i32),
             VR_PPE_ITERATIONS => self.solver.as_ref().map_or(0, |s| {
                 s.last_report().ppe_iterations.min(i32::MAX as usize) as i32
+            }),
+            VR_WALL_CONTACTS => self.solver.as_ref().map_or(0, |s| {
+                s.last_report().wall_contacts.min(i32::MAX as usize) as i32
             }),
             _ => 0,
         }

@@ -32,7 +32,7 @@ pub enum SolverError {
     InvalidMotion { time: f64 },
     /// The requested end time lies before the current time.
     TimeInPast { now: f64, requested: f64 },
-    /// The sub-step became vanishingly small (velocities exploded).
+    /// The sub-step fell below `Solver::min_dt` (velocities exploded, or an absurd tank motion).
     TimeStepCollapsed { dt: f64, time: f64 },
 }
 
@@ -85,7 +85,8 @@ impl fmt::Display for SolverError {
             }
             SolverError::TimeStepCollapsed { dt, time } => write!(
                 f,
-                "time step collapsed to {dt:.3e} s at t = {time:.6} s: velocities exploded"
+                "time step collapsed to {dt:.3e} s at t = {time:.6} s: the flow or the tank motion \
+                 asks for absurd rates (exploding velocities, or accelerations near a million g)"
             ),
         }
     }

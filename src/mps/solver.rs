@@ -77,6 +77,9 @@ pub struct AdvanceReport {
     pub surface_particles: usize,
     /// Unknowns in trapped (regularised) clusters in the last sub-step.
     pub trapped_unknowns: usize,
+    /// Fluid particles put back inside the tank by the wall guard, summed over the sub-steps
+    /// (0 in calm flow; many mean impacts too violent for the sub-step).
+    pub wall_contacts: usize,
     /// Per sensor: maximum over the interval [Pa].
     pub sensor_max: Vec<f64>,
     /// Per sensor: time mean over the interval [Pa].
@@ -166,6 +169,10 @@ pub struct Solver {
 /// loop; in between, particles drift a few spacings at most, so the order stays local.
 const SORT_INTERVAL: u64 = 20;
 
+/// The smallest accepted sub-step over the sub-step at rest (see `Solver::min_dt`). A 50 m jump
+/// of the tank within 20 ms (accelerations near 1e5 g) still runs, in 3000 sub-steps.
+const MIN_DT_FRACTION: f64 = 1e-3;
+
 /// Result of a sub-step before it is committed.
 struct SubstepResult {
     position: Vec<Vec2>,
@@ -178,6 +185,8 @@ struct SubstepResult {
     min_pair: f64,
     surface: usize,
     trapped: usize,
+    /// Fluid particles the wall guard put back inside the tank.
+    wall_contacts: usize,
     /// Force of the fluid on the tank in this sub-step, inertial frame [N].
     force: Vec2,
     /// Its moment about the pivot [N m].
@@ -390,7 +399,7 @@ impl Solver {
                     Err(SubstepFailure::Fatal(e)) => return Err(e),
                 }
             };
-            if dt < 1e-10 {
+            if dt < self.min_dt() {
                 return Err(SolverError::TimeStepCollapsed {
                     dt,
                     time: self.time,
@@ -417,6 +426,7 @@ impl Solver {
             report.min_pair_distance = report.min_pair_distance.min(result.min_pair / l0);
             report.surface_particles = result.surface;
             report.trapped_unknowns = result.trapped;
+            report.wall_contacts += result.wall_contacts;
             report.force += kin.rotate_to_tank(result.force) * dt;
             report.moment += result.moment * dt;
             report.profile.add(&result.profile);
@@ -447,10 +457,22 @@ impl Solver {
     /// limit (scaled by the Courant number against its reference value), viscosity, the
     /// compression limit of density-source schemes, and max_dt.
     pub fn stable_dt(&self) -> f64 {
+        let a = &self.kinematics.acceleration;
+        let accel = self.scene.gravity + a.x.hypot(a.z) + a.theta.abs() * self.scene.tank_length;
+        self.dt_limit(self.max_relative_speed(), accel)
+    }
+
+    /// The smallest sub-step an advance accepts: `MIN_DT_FRACTION` of the scene's sub-step at
+    /// rest. Below it the motion or the flow asks for absurd rates (tank accelerations of about
+    /// a million g), and grinding through millions of sub-steps would hang the caller.
+    pub fn min_dt(&self) -> f64 {
+        MIN_DT_FRACTION * self.dt_limit(0.0, self.scene.gravity)
+    }
+
+    /// The sub-step limits for a largest relative fluid speed and an acceleration.
+    fn dt_limit(&self, speed: f64, accel: f64) -> f64 {
         let l0 = self.scene.spacing;
-        let u = self
-            .max_relative_speed()
-            .max((self.scene.gravity * l0).sqrt());
+        let u = speed.max((self.scene.gravity * l0).sqrt());
         let mut dt = self.settings.courant * l0 / u;
         if self.scene.viscosity > 0.0 {
             dt = dt.min(0.2 * l0 * l0 / self.scene.viscosity);
@@ -458,8 +480,6 @@ impl Solver {
         if let SourceModel::Density { relaxation } = self.settings.scheme.source {
             dt = dt.min((scheme::MAX_COMPRESSION * relaxation * l0 / self.scene.gravity).sqrt());
         }
-        let a = &self.kinematics.acceleration;
-        let accel = self.scene.gravity + a.x.hypot(a.z) + a.theta.abs() * self.scene.tank_length;
         let scale = self.settings.courant / scheme::REFERENCE_COURANT;
         dt = dt.min(scale * scheme::ACCELERATION_DT * (l0 / accel).sqrt());
         dt.min(self.settings.max_dt)
@@ -744,46 +764,56 @@ impl Solver {
             }
         }
 
-        // 6. Health checks.
-        let (kin_now, l_half) = (self.kinematics, 0.5 * l0);
-        let checks: Vec<(f64, f64, Option<SolverError>)> = (0..n_f)
+        // 6. How far each particle moved relative to the tank: a sub-step that moved one further
+        //    than the neighbour-list skin allows is retried shorter (before anything else is
+        //    judged: a shorter step may avoid what went wrong).
+        let (kin_now, skin_move) = (self.kinematics, 0.5 * skin);
+        let max_move = (0..n_f)
             .into_par_iter()
             .map(|i| {
+                (kin_next.to_tank(position[i], pivot) - kin_now.to_tank(p.position[i], pivot))
+                    .norm()
+            })
+            .filter(|m| m.is_finite()) // non-finite values are reported below as such
+            .reduce(|| 0.0, f64::max);
+        if max_move > skin_move {
+            return Err(SubstepFailure::TooFar(max_move / l0));
+        }
+
+        // 7. Wall guard: at an impact the pressure may not stop a particle within one sub-step.
+        //    One that crossed a wall surface in an allowed move is put back on it and its velocity
+        //    into the wall (relative to the tank) reflected with the collision guard's
+        //    restitution. It is the tank pushing the fluid, so the force below includes it; the
+        //    count is reported.
+        let walls = (Vec2::new(sc.tank_length, sc.tank_height), skin_move);
+        let wall_contacts = position[..n_f]
+            .par_iter_mut()
+            .zip(velocity[..n_f].par_iter_mut())
+            .map(|(x, u)| usize::from(keep_inside(&kin_next, pivot, walls, e, x, u)))
+            .sum();
+
+        // 8. Health checks.
+        let l_half = 0.5 * l0;
+        let checks: Vec<(f64, Option<SolverError>)> = (0..n_f)
+            .into_par_iter()
+            .map(|i| {
+                let non_finite = |quantity| {
+                    Some(SolverError::NonFinite {
+                        quantity,
+                        particle: p.id[i] as usize,
+                        time: t_next,
+                    })
+                };
                 if !(position[i].x.is_finite() && position[i].y.is_finite()) {
-                    return (
-                        0.0,
-                        0.0,
-                        Some(SolverError::NonFinite {
-                            quantity: "position",
-                            particle: p.id[i] as usize,
-                            time: t_next,
-                        }),
-                    );
+                    return (0.0, non_finite("position"));
                 }
                 if !(velocity[i].x.is_finite() && velocity[i].y.is_finite()) {
-                    return (
-                        0.0,
-                        0.0,
-                        Some(SolverError::NonFinite {
-                            quantity: "velocity",
-                            particle: p.id[i] as usize,
-                            time: t_next,
-                        }),
-                    );
+                    return (0.0, non_finite("velocity"));
                 }
                 if !pressure[i].is_finite() {
-                    return (
-                        0.0,
-                        0.0,
-                        Some(SolverError::NonFinite {
-                            quantity: "pressure",
-                            particle: p.id[i] as usize,
-                            time: t_next,
-                        }),
-                    );
+                    return (0.0, non_finite("pressure"));
                 }
                 let q_new = kin_next.to_tank(position[i], pivot);
-                let q_old = kin_now.to_tank(p.position[i], pivot);
                 let outside = q_new.x < -l_half
                     || q_new.x > sc.tank_length + l_half
                     || q_new.y < -l_half
@@ -796,23 +826,18 @@ impl Solver {
                 });
                 let u_rel =
                     (velocity[i] - kin_next.velocity_at_inertial(position[i], pivot)).norm();
-                ((q_new - q_old).norm(), u_rel * dt / l0, err)
+                (u_rel * dt / l0, err)
             })
             .collect();
-        let mut max_move: f64 = 0.0;
         let mut courant: f64 = 0.0;
-        for (moved, c, err) in checks {
+        for (c, err) in checks {
             if let Some(e) = err {
                 return Err(fatal(e));
             }
-            max_move = max_move.max(moved);
             courant = courant.max(c);
         }
-        if 2.0 * max_move > skin {
-            return Err(SubstepFailure::TooFar(max_move / l0));
-        }
 
-        // 7. Force and moment on the tank from the fluid's momentum balance: the tank and gravity
+        // 9. Force and moment on the tank from the fluid's momentum balance: the tank and gravity
         //    are the only external forces on the fluid, so F_tank = -sum m (du/dt - g). Exact in
         //    the mean whatever the pressure noise (Newton's third law), unlike a pressure integral.
         let mass = sc.density * l0 * l0 * sc.tank_breadth;
@@ -838,6 +863,7 @@ impl Solver {
             min_pair: if min_pair.is_finite() { min_pair } else { l0 },
             surface: n_surface,
             trapped: system.trapped,
+            wall_contacts,
             force: -f,
             moment: -m,
             ppe_multigrid,
@@ -857,6 +883,38 @@ impl Solver {
             })
             .collect()
     }
+}
+
+/// Puts a fluid particle that lies beyond a wall surface of the tank (`bounds` = length,
+/// height in the tank frame), by no more than `band`, back onto it and reflects its velocity
+/// into that wall, relative to the wall, with restitution `e`. Returns whether it did. One
+/// further out has gone through the wall layer: that is left for the escape check to report,
+/// not hidden.
+fn keep_inside(
+    kin: &TankKinematics,
+    pivot: Vec2,
+    (bounds, band): (Vec2, f64),
+    e: f64,
+    x: &mut Vec2,
+    u: &mut Vec2,
+) -> bool {
+    let q = kin.to_tank(*x, pivot);
+    let inside = q.sup(&Vec2::zeros()).inf(&bounds);
+    if inside == q || (inside - q).amax() > band {
+        return false;
+    }
+    let wall = kin.velocity_of(inside, pivot);
+    let mut rel = kin.rotate_to_tank(*u - wall);
+    for axis in 0..2 {
+        if q[axis] < 0.0 {
+            rel[axis] = rel[axis].max(-e * rel[axis]);
+        } else if q[axis] > bounds[axis] {
+            rel[axis] = rel[axis].min(-e * rel[axis]);
+        }
+    }
+    *x = kin.to_inertial(inside, pivot);
+    *u = wall + kin.rotate_to_inertial(rel);
+    true
 }
 
 fn validate_settings(s: &SolverSettings) -> Result<(), SceneError> {
@@ -993,5 +1051,57 @@ mod tests {
         assert_eq!(ids_before, kept_ids(&s));
         // And the run goes on.
         s.advance_to(0.6, &sway).unwrap();
+    }
+
+    #[test]
+    fn the_wall_guard_puts_a_particle_back_on_the_wall_it_crossed() {
+        // A tank rolled by 0.3 rad, moving and spinning, 1 m x 0.5 m, pivot at its bottom centre.
+        let kin = TankKinematics {
+            pose: TankPose::new(0.2, -0.1, 0.3),
+            velocity: TankPose::new(0.5, 0.2, 0.4),
+            acceleration: TankPose::ZERO,
+        };
+        let (pivot, e) = (Vec2::new(0.5, 0.0), 0.2);
+        let walls = (Vec2::new(1.0, 0.5), 0.01);
+        // Tank-frame velocity relative to the wall (at the point the particle is put back on):
+        // into the right wall and the roof.
+        let rel_in = Vec2::new(2.0, 0.7);
+        let q_out = Vec2::new(1.004, 0.502);
+        let mut x = kin.to_inertial(q_out, pivot);
+        let mut u = kin.velocity_of(Vec2::new(1.0, 0.5), pivot) + kin.rotate_to_inertial(rel_in);
+        assert!(keep_inside(&kin, pivot, walls, e, &mut x, &mut u));
+        let q = kin.to_tank(x, pivot);
+        assert!((q - Vec2::new(1.0, 0.5)).norm() < 1e-12, "{q:?}");
+        let rel = kin.rotate_to_tank(u - kin.velocity_of(q, pivot));
+        assert!(
+            (rel - Vec2::new(-e * 2.0, -e * 0.7)).norm() < 1e-12,
+            "{rel:?}"
+        );
+        // Crossed the left wall but already moving away from it: placed back, velocity kept.
+        let q_out = Vec2::new(-0.003, 0.2);
+        let rel_away = Vec2::new(0.3, -0.1);
+        let mut x = kin.to_inertial(q_out, pivot);
+        let mut u = kin.velocity_of(Vec2::new(0.0, 0.2), pivot) + kin.rotate_to_inertial(rel_away);
+        assert!(keep_inside(&kin, pivot, walls, e, &mut x, &mut u));
+        let q = kin.to_tank(x, pivot);
+        assert!((q - Vec2::new(0.0, 0.2)).norm() < 1e-12, "{q:?}");
+        let rel = kin.rotate_to_tank(u - kin.velocity_of(q, pivot));
+        assert!((rel - rel_away).norm() < 1e-12, "{rel:?}");
+        // Through the wall layer (further than the band): not hidden, left for the escape check.
+        let (x0, u0) = (
+            kin.to_inertial(Vec2::new(1.02, 0.2), pivot),
+            Vec2::new(1.0, -2.0),
+        );
+        let (mut x, mut u) = (x0, u0);
+        assert!(!keep_inside(&kin, pivot, walls, e, &mut x, &mut u));
+        assert_eq!((x, u), (x0, u0));
+        // Inside: untouched, bit for bit.
+        let (x0, u0) = (
+            kin.to_inertial(Vec2::new(0.3, 0.1), pivot),
+            Vec2::new(1.0, -2.0),
+        );
+        let (mut x, mut u) = (x0, u0);
+        assert!(!keep_inside(&kin, pivot, walls, e, &mut x, &mut u));
+        assert_eq!((x, u), (x0, u0));
     }
 }

@@ -12,7 +12,8 @@ use std::fmt;
 const MAGIC: &[u8; 8] = b"MPSTANK1";
 /// 2: the kept multigrid hierarchy's source matrix and counters follow the report.
 /// 3: particle ids follow the pressures (fluid particles are re-sorted by cell).
-const VERSION: u32 = 3;
+/// 4: the report counts the wall guard's contacts.
+const VERSION: u32 = 4;
 
 /// Why bytes could not be restored.
 #[derive(Clone, Debug, PartialEq)]
@@ -259,6 +260,7 @@ impl Solver {
         w.u64(l.ppe_iterations as u64);
         w.u64(l.surface_particles as u64);
         w.u64(l.trapped_unknowns as u64);
+        w.u64(l.wall_contacts as u64);
         w.f64(l.ppe_residual);
         w.f64(l.max_courant);
         w.f64(l.min_pair_distance);
@@ -316,6 +318,7 @@ impl Solver {
             ppe_iterations: r.u64()? as usize,
             surface_particles: r.u64()? as usize,
             trapped_unknowns: r.u64()? as usize,
+            wall_contacts: r.u64()? as usize,
             ppe_residual: r.f64()?,
             max_courant: r.f64()?,
             min_pair_distance: r.f64()?,

@@ -275,8 +275,10 @@ impl TankMotion for ResonantBurst {
     }
 }
 
-/// Sway amplitudes of the resonant bursts of the sloshing-period ensemble [m].
-pub const SLOSHING_BURST_AMPLITUDES: [f64; 3] = [0.0046, 0.0050, 0.0054];
+/// Sway amplitudes of the resonant bursts of the sloshing-period ensemble [m]. Six runs: the
+/// single runs scatter with a standard deviation of about 1.4 % of the period, so three gave a
+/// mean good to only +-0.8 % against a 3 % limit (a rounding-level change moved it by 2 %).
+pub const SLOSHING_BURST_AMPLITUDES: [f64; 6] = [0.0044, 0.0046, 0.0048, 0.0050, 0.0052, 0.0054];
 
 /// First-mode periods of a sloshing ensemble against linear theory.
 #[derive(Clone, Debug)]
