@@ -44,7 +44,9 @@ pub struct SchemeOptions {
     /// (ensembles of bursts at l0 = 0.01 m); with A = 8 and the cap the period is -1.5 %, the
     /// calm-tank pressure 1.2-2.3 %, the pressure noise of smooth sloshing 15 % (12 % before).
     /// Without the cap the dam break takes 50 % more sub-steps (shifts of 0.1 l0 a step overrun
-    /// the neighbour-list skin); A = 4 gave -2.3 % and 1.6-2.8 %.
+    /// the neighbour-list skin); A = 4 gave -2.3 % and 1.6-2.8 %. (Those were three-burst
+    /// ensembles; six bursts gave -2.8 %, and -2.1 % once the shifted particle's velocity is
+    /// corrected to its new place, Lind et al. 2012, as the solver now does.)
     pub shifting: f64,
     /// Fluid compressibility in the PPE diagonal [1/Pa] (textbook value for water 4.5e-10).
     pub compressibility: f64,

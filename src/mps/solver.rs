@@ -763,6 +763,30 @@ impl Solver {
                 position[i] += s;
             }
         }
+        // A shifted particle carries the velocity of the place it moved to, not of the place it
+        // left: u += (dr . grad) u, to first order (Lind et al. 2012, who correct every
+        // hydrodynamic variable after the shift; MPS gradient model). Measured on the six-burst
+        // sloshing ensemble at l0 = 0.01 m: period -2.8 % -> -2.1 %, calm-tank pressure and
+        // dam-break front a little better, pressure noise the same.
+        if !shift.is_empty() {
+            let du: Vec<Vec2> = (0..n_f)
+                .into_par_iter()
+                .map(|i| {
+                    let d = shift[i];
+                    if d == Vec2::zeros() {
+                        return d;
+                    }
+                    let mut acc = Vec2::zeros();
+                    for (j, r_ij, r, w) in ops.pairs(i) {
+                        acc += (velocity[j] - velocity[i]) * (w / (r * r) * r_ij.dot(&d));
+                    }
+                    acc * (DIM as f64 / n0)
+                })
+                .collect();
+            for i in 0..n_f {
+                velocity[i] += du[i];
+            }
+        }
 
         // 6. How far each particle moved relative to the tank: a sub-step that moved one further
         //    than the neighbour-list skin allows is retried shorter (before anything else is
