@@ -53,7 +53,9 @@ impl Default for SolverSettings {
             scheme: SchemeOptions::improved(),
             courant: 0.2,
             max_dt: 5e-3,
-            ppe_tolerance: 1e-6,
+            // The first sloshing period is sensitive to the PPE's residual: the six-burst
+            // ensemble gave -2.8 % at 1e-6 and -0.4 % at 3e-7 (improved scheme, l0 = 0.01 m).
+            ppe_tolerance: 3e-7,
             ppe_max_iterations: 3000,
             preconditioner: Preconditioner::Auto,
             threads: 0,
@@ -682,8 +684,9 @@ impl Solver {
         );
         let (solve, ppe_multigrid) = if multigrid {
             let kept = self.ppe_multigrid.as_ref().filter(|m| !m.is_stale(n_a));
-            let (solve, mg) =
-                FrozenMultigrid::solve(kept, &system, &rhs, &mut x, tolerance, max_it);
+            let (solve, mg) = FrozenMultigrid::solve_building_next(
+                kept, &system, &rhs, &mut x, tolerance, max_it,
+            );
             (solve, Some(mg))
         } else {
             let kind = self.settings.preconditioner;

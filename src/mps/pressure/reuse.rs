@@ -8,7 +8,8 @@
 //! E of the others, M^-1 = S^T B S + E^T D^-1 E with B the SPD V-cycle, which is SPD, so the
 //! PCG stays a PCG and the answer is as accurate as before; only the iteration count can grow.
 //! It is rebuilt after `MAX_USES` solves or as soon as a solve needs clearly more iterations
-//! than the first one did.
+//! than the first one did; the solver builds the next one on another worker during each solve
+//! (`solve_building_next`), so in a run every solve uses the hierarchy of the sub-step before.
 //!
 //! The rebuild schedule depends only on the solver's state, and the hierarchy is a
 //! deterministic function of the matrix it was built from, which the state keeps: a restored
@@ -167,6 +168,34 @@ impl FrozenMultigrid {
         }
         mg.record(report.iterations);
         (report, mg)
+    }
+
+    /// [`FrozenMultigrid::solve`] with a kept hierarchy, and meanwhile, on another worker, a
+    /// fresh hierarchy built from this system for the next solve, which is returned to keep.
+    /// Below `csr::PARALLEL_MIN_NNZ` the solve runs on one core, so the set-up costs no wall
+    /// time, and every solve uses a hierarchy one sub-step old (fewer iterations than one up to
+    /// `MAX_USES` old). Measured on the 1 s dam break at tolerance 3e-7: at 0.02 m 9.3
+    /// iterations a sub-step, against 10.1 without it at the looser 1e-6 used before; at 0.01 m, where the solve runs on
+    /// both cores and the build competes, still 10.4 against 12.0 iterations and 154 s against
+    /// 167 s. Deterministic: what is built depends only on the system.
+    pub fn solve_building_next(
+        kept: Option<&Self>,
+        system: &PressureSystem,
+        rhs: &[f64],
+        x: &mut [f64],
+        tolerance: f64,
+        max_iterations: usize,
+    ) -> (SolveReport, Self) {
+        match kept {
+            None => Self::solve(None, system, rhs, x, tolerance, max_iterations),
+            Some(kept) => {
+                let ((report, _), next) = rayon::join(
+                    || Self::solve(Some(kept), system, rhs, x, tolerance, max_iterations),
+                    || Self::build(system),
+                );
+                (report, next)
+            }
+        }
     }
 
     /// A preconditioner z = M^-1 r for `system` (which may differ from the source).
