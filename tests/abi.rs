@@ -443,8 +443,8 @@ fn an_unstable_step_is_an_error_with_readable_outputs() {
             OK
         );
         // The master asks the tank to move 10 000 km within one 20 ms step (a unit error, say):
-        // accelerations of 1e10 g that no sub-step can follow. (A 50 m jump, 1e5 g, runs: the
-        // wall guard keeps the fluid in and the force is -m a within 6 %.)
+        // accelerations of 1e10 g that no sub-step can follow. (A 5 m or 20 m jump in 20 ms
+        // runs, in 1300 or 2300 sub-steps, the wall guard keeping the fluid in; 50 m is refused.)
         assert_eq!(
             fmu.sym::<SetReal>("fmi2SetReal")(c, &VR_MOTION_X, 1, &1e7),
             OK

@@ -86,7 +86,7 @@ impl fmt::Display for SolverError {
             SolverError::TimeStepCollapsed { dt, time } => write!(
                 f,
                 "time step collapsed to {dt:.3e} s at t = {time:.6} s: the flow or the tank motion \
-                 asks for absurd rates (exploding velocities, or accelerations near a million g)"
+                 asks for absurd rates (exploding velocities, or a tank motion no sub-step can follow)"
             ),
         }
     }

@@ -171,8 +171,9 @@ pub struct Solver {
 /// loop; in between, particles drift a few spacings at most, so the order stays local.
 const SORT_INTERVAL: u64 = 20;
 
-/// The smallest accepted sub-step over the sub-step at rest (see `Solver::min_dt`). A 50 m jump
-/// of the tank within 20 ms (accelerations near 1e5 g) still runs, in 3000 sub-steps.
+/// The smallest accepted sub-step over the sub-step at rest (see `Solver::min_dt`). In the
+/// default scene a 20 m jump of the tank within 20 ms (peak acceleration 3e4 g) still runs, in
+/// 2300 sub-steps; a 50 m one is refused.
 const MIN_DT_FRACTION: f64 = 1e-3;
 
 /// Result of a sub-step before it is committed.
@@ -465,8 +466,9 @@ impl Solver {
     }
 
     /// The smallest sub-step an advance accepts: `MIN_DT_FRACTION` of the scene's sub-step at
-    /// rest. Below it the motion or the flow asks for absurd rates (tank accelerations of about
-    /// a million g), and grinding through millions of sub-steps would hang the caller.
+    /// rest. Below it the motion or the flow asks for absurd rates (the acceleration limit alone
+    /// gets there at a million g; a violent yank sooner, through the speeds it causes), and
+    /// grinding through millions of sub-steps would hang the caller.
     pub fn min_dt(&self) -> f64 {
         MIN_DT_FRACTION * self.dt_limit(0.0, self.scene.gravity)
     }
