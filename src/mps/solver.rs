@@ -1116,21 +1116,13 @@ mod tests {
         assert!((q - Vec2::new(0.0, 0.2)).norm() < 1e-12, "{q:?}");
         let rel = kin.rotate_to_tank(u - kin.velocity_of(q, pivot));
         assert!((rel - rel_away).norm() < 1e-12, "{rel:?}");
-        // Through the wall layer (further than the band): not hidden, left for the escape check.
-        let (x0, u0) = (
-            kin.to_inertial(Vec2::new(1.02, 0.2), pivot),
-            Vec2::new(1.0, -2.0),
-        );
-        let (mut x, mut u) = (x0, u0);
-        assert!(!keep_inside(&kin, pivot, walls, e, &mut x, &mut u));
-        assert_eq!((x, u), (x0, u0));
-        // Inside: untouched, bit for bit.
-        let (x0, u0) = (
-            kin.to_inertial(Vec2::new(0.3, 0.1), pivot),
-            Vec2::new(1.0, -2.0),
-        );
-        let (mut x, mut u) = (x0, u0);
-        assert!(!keep_inside(&kin, pivot, walls, e, &mut x, &mut u));
-        assert_eq!((x, u), (x0, u0));
+        // Left alone, bit for bit: a particle through the wall layer (further than the band; the
+        // escape check reports it, the guard does not hide it) and one inside.
+        for q in [Vec2::new(1.02, 0.2), Vec2::new(0.3, 0.1)] {
+            let (x0, u0) = (kin.to_inertial(q, pivot), Vec2::new(1.0, -2.0));
+            let (mut x, mut u) = (x0, u0);
+            assert!(!keep_inside(&kin, pivot, walls, e, &mut x, &mut u));
+            assert_eq!((x, u), (x0, u0));
+        }
     }
 }

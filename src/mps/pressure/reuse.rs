@@ -175,9 +175,10 @@ impl FrozenMultigrid {
     /// Below `csr::PARALLEL_MIN_NNZ` the solve runs on one core, so the set-up costs no wall
     /// time, and every solve uses a hierarchy one sub-step old (fewer iterations than one up to
     /// `MAX_USES` old). Measured on the 1 s dam break at tolerance 3e-7: at 0.02 m 9.3
-    /// iterations a sub-step, against 10.1 without it at the looser 1e-6 used before; at 0.01 m, where the solve runs on
-    /// both cores and the build competes, still 10.4 against 12.0 iterations and 154 s against
-    /// 167 s. Deterministic: what is built depends only on the system.
+    /// iterations a sub-step, against 10.1 without it at the looser 1e-6 used before; at
+    /// 0.01 m, where the solve runs on both cores and the build competes, still 10.4 against
+    /// 12.0 iterations and 154 s against 167 s. Deterministic: what is built depends only on the
+    /// system.
     pub fn solve_building_next(
         kept: Option<&Self>,
         system: &PressureSystem,
