@@ -184,14 +184,15 @@ def _ensemble_member(args):
 def test_coupled_response_is_step_independent_within_the_noise_floor():
     """Ship + tuned tank at T = 1.5 s (scripts/step_convergence.py has the full study): the roll
     response at the wave frequency for 40 ms and 5 ms communication steps. The particle model is
-    chaotic (a 1e-4 change of the wave moment changes a run by several per cent), so each step
-    size is an ensemble of three runs that differ only by such a change; the two ensemble means
+    chaotic (a 1e-4 change of the wave moment changes a run by several per cent; single runs
+    scatter by 15 %), so each step size is an ensemble of six runs that differ only by such a
+    change (three gave +23 % once: the 15 % bound was one standard error); the two ensemble means
     must agree within three standard errors of their difference plus 1e-4 rad/(N m) (2 %, so
     that an ensemble that happens to agree closely does not make the test flaky) and within
     15 %, i.e. the coupling error of a 40 ms step is below the model's own noise floor."""
     from multiprocessing import Pool
 
-    jobs = [(h, m) for h in (0.04, 0.005) for m in range(3)]
+    jobs = [(h, m) for h in (0.04, 0.005) for m in range(6)]
     with Pool(2) as pool:
         results = pool.map(_ensemble_member, jobs)
     coarse = np.array([a for h, a in results if h == 0.04])
