@@ -793,39 +793,23 @@ impl Solver {
             }
         }
 
-        // 6. How far each particle moved relative to the tank: a sub-step that moved one further
-        //    than the neighbour-list skin allows is retried shorter (before anything else is
-        //    judged: a shorter step may avoid what went wrong).
-        let (kin_now, skin_move) = (self.kinematics, 0.5 * skin);
-        let max_move = (0..n_f)
-            .into_par_iter()
-            .map(|i| {
-                (kin_next.to_tank(position[i], pivot) - kin_now.to_tank(p.position[i], pivot))
-                    .norm()
-            })
-            .filter(|m| m.is_finite()) // non-finite values are reported below as such
-            .reduce(|| 0.0, f64::max);
-        if max_move > skin_move {
-            return Err(SubstepFailure::TooFar(max_move / l0));
-        }
-
-        // 7. Wall guard: at an impact the pressure may not stop a particle within one sub-step.
+        // 6. One pass over the fluid: how far each particle moved relative to the tank, the wall
+        //    guard, and the health checks.
+        //    Wall guard: at an impact the pressure may not stop a particle within one sub-step.
         //    One that crossed a wall surface in an allowed move is put back on it and its velocity
         //    into the wall (relative to the tank) reflected with the collision guard's
         //    restitution. It is the tank pushing the fluid, so the force below includes it; the
         //    count is reported.
+        let (kin_now, skin_move, l_half) = (self.kinematics, 0.5 * skin, 0.5 * l0);
         let walls = (Vec2::new(sc.tank_length, sc.tank_height), skin_move);
-        let wall_contacts = position[..n_f]
+        let checks: Vec<(f64, bool, f64, Option<SolverError>)> = position[..n_f]
             .par_iter_mut()
             .zip(velocity[..n_f].par_iter_mut())
-            .map(|(x, u)| usize::from(keep_inside(&kin_next, pivot, walls, e, x, u)))
-            .sum();
-
-        // 8. Health checks.
-        let l_half = 0.5 * l0;
-        let checks: Vec<(f64, Option<SolverError>)> = (0..n_f)
-            .into_par_iter()
-            .map(|i| {
+            .enumerate()
+            .map(|(i, (x, u))| {
+                let moved =
+                    (kin_next.to_tank(*x, pivot) - kin_now.to_tank(p.position[i], pivot)).norm();
+                let contact = keep_inside(&kin_next, pivot, walls, e, x, u);
                 let non_finite = |quantity| {
                     Some(SolverError::NonFinite {
                         quantity,
@@ -833,16 +817,16 @@ impl Solver {
                         time: t_next,
                     })
                 };
-                if !(position[i].x.is_finite() && position[i].y.is_finite()) {
-                    return (0.0, non_finite("position"));
+                if !(x.x.is_finite() && x.y.is_finite()) {
+                    return (moved, contact, 0.0, non_finite("position"));
                 }
-                if !(velocity[i].x.is_finite() && velocity[i].y.is_finite()) {
-                    return (0.0, non_finite("velocity"));
+                if !(u.x.is_finite() && u.y.is_finite()) {
+                    return (moved, contact, 0.0, non_finite("velocity"));
                 }
                 if !pressure[i].is_finite() {
-                    return (0.0, non_finite("pressure"));
+                    return (moved, contact, 0.0, non_finite("pressure"));
                 }
-                let q_new = kin_next.to_tank(position[i], pivot);
+                let q_new = kin_next.to_tank(*x, pivot);
                 let outside = q_new.x < -l_half
                     || q_new.x > sc.tank_length + l_half
                     || q_new.y < -l_half
@@ -853,20 +837,31 @@ impl Solver {
                     tank_z: q_new.y,
                     time: t_next,
                 });
-                let u_rel =
-                    (velocity[i] - kin_next.velocity_at_inertial(position[i], pivot)).norm();
-                (u_rel * dt / l0, err)
+                let u_rel = (*u - kin_next.velocity_at_inertial(*x, pivot)).norm();
+                (moved, contact, u_rel * dt / l0, err)
             })
             .collect();
-        let mut courant: f64 = 0.0;
-        for (c, err) in checks {
+        // A sub-step that moved a particle further than the neighbour-list skin allows is retried
+        // shorter before anything else is judged: a shorter step may avoid what went wrong.
+        // (Non-finite moves are reported below as such.)
+        let max_move = checks
+            .iter()
+            .map(|c| c.0)
+            .filter(|m| m.is_finite())
+            .fold(0.0, f64::max);
+        if max_move > skin_move {
+            return Err(SubstepFailure::TooFar(max_move / l0));
+        }
+        let (mut courant, mut wall_contacts): (f64, usize) = (0.0, 0);
+        for (_, contact, c, err) in checks {
             if let Some(e) = err {
                 return Err(fatal(e));
             }
+            wall_contacts += usize::from(contact);
             courant = courant.max(c);
         }
 
-        // 9. Force and moment on the tank from the fluid's momentum balance: the tank and gravity
+        // 7. Force and moment on the tank from the fluid's momentum balance: the tank and gravity
         //    are the only external forces on the fluid, so F_tank = -sum m (du/dt - g). Exact in
         //    the mean whatever the pressure noise (Newton's third law), unlike a pressure integral.
         let mass = sc.density * l0 * l0 * sc.tank_breadth;
