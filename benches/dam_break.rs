@@ -6,7 +6,8 @@
 //! MPS_BENCH_SPACINGS picks the spacings (comma-separated), MPS_BENCH_SCHEMES one scheme
 //! (standard or improved), MPS_BENCH_PRECONDITIONER the PCG preconditioner (ic or amg),
 //! MPS_BENCH_COURANT the Courant number (default 0.2, the solver's default), MPS_BENCH_TOLERANCE
-//! the PCG tolerance (default 1e-6). A run that fails (the solver's typed error) prints FAILED
+//! the PCG tolerance (default the solver's), MPS_BENCH_THREADS the solver's threads (default one
+//! per core). A run that fails (the solver's typed error) prints FAILED
 //! with the error instead of its timing.
 
 use mps_tank::mps::kinematics::AtRest;
@@ -68,6 +69,12 @@ fn main() {
                 courant,
                 ..Default::default()
             };
+            if let Some(threads) = std::env::var("MPS_BENCH_THREADS")
+                .ok()
+                .and_then(|s| s.parse().ok())
+            {
+                settings.threads = threads;
+            }
             if let Some(tol) = std::env::var("MPS_BENCH_TOLERANCE")
                 .ok()
                 .and_then(|s| s.parse().ok())

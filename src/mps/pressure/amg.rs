@@ -6,8 +6,15 @@
 //! one-pass smoothed prolongator and the Galerkin product R (A P) by [`Csr::mul`]. The
 //! hierarchy is immutable once built; the cycle's vectors live in an [`AmgWork`] of the caller,
 //! so one hierarchy can serve several solves (see `super::reuse`).
+//!
+//! The cycle runs in single precision (the set-up in double): a preconditioner only has to be
+//! a fixed SPD approximation of A^-1, the PCG around it stays in double and meets the same
+//! tolerance. Fewer bytes per entry matter where the cycle streams its matrices from beyond L2
+//! (the 0.01 m dam break's finest one is 3.2 MB in double, 2.1 MB now): one cycle there took
+//! 1.10-1.38 ms against 1.27-1.53 ms in double (best deciles of interleaved runs); at 0.02 m,
+//! where everything fits, the same time.
 
-use super::csr::Csr;
+use super::csr::{BLOCK, Csr, PARALLEL_MIN_NNZ, sparse_dot};
 use rayon::prelude::*;
 use sprs::CsMat;
 
@@ -20,16 +27,78 @@ const MAX_LEVELS: usize = 12;
 const OMEGA: f64 = 2.0 / 3.0;
 
 struct Level {
-    a: Csr,
-    inv_diag: Vec<f64>,
+    a: Matrix32,
+    inv_diag: Vec<f32>,
     /// Prolongator (fine x coarse) and restriction R = P^T.
-    p: Csr,
-    r: Csr,
+    p: Matrix32,
+    r: Matrix32,
+}
+
+/// A CSR matrix in single precision, for the cycle.
+struct Matrix32 {
+    rows: usize,
+    ptr: Vec<u32>,
+    col: Vec<u32>,
+    val: Vec<f32>,
+}
+
+impl Matrix32 {
+    fn from(a: &Csr) -> Self {
+        assert!(a.nnz() < u32::MAX as usize);
+        Self {
+            rows: a.rows,
+            ptr: a.ptr.iter().map(|&k| k as u32).collect(),
+            col: a.col.clone(),
+            val: a.val.iter().map(|&v| v as f32).collect(),
+        }
+    }
+
+    fn nnz(&self) -> usize {
+        self.val.len()
+    }
+
+    #[inline]
+    fn row(&self, i: usize) -> (&[u32], &[f32]) {
+        let (s, e) = (self.ptr[i] as usize, self.ptr[i + 1] as usize);
+        (&self.col[s..e], &self.val[s..e])
+    }
+
+    #[inline]
+    fn row_dot(&self, i: usize, x: &[f32]) -> f32 {
+        let (c, v) = self.row(i);
+        sparse_dot(c, v, x)
+    }
+
+    /// y = f(i, row i . x) for every row, in parallel blocks once the matrix is large enough.
+    fn rows_into(&self, x: &[f32], y: &mut [f32], f: impl Fn(usize, f32) -> f32 + Sync) {
+        if self.nnz() < PARALLEL_MIN_NNZ {
+            for (i, yi) in y.iter_mut().enumerate() {
+                *yi = f(i, self.row_dot(i, x));
+            }
+        } else {
+            y.par_chunks_mut(BLOCK).enumerate().for_each(|(b, ys)| {
+                for (k, yi) in ys.iter_mut().enumerate() {
+                    let i = b * BLOCK + k;
+                    *yi = f(i, self.row_dot(i, x));
+                }
+            });
+        }
+    }
+
+    fn mul_vec(&self, x: &[f32], y: &mut [f32]) {
+        self.rows_into(x, y, |_, ax| ax);
+    }
+
+    /// y = b - A x.
+    fn residual(&self, b: &[f32], x: &[f32], y: &mut [f32]) {
+        self.rows_into(x, y, |i, ax| b[i] - ax);
+    }
 }
 
 pub struct Amg {
     levels: Vec<Level>,
-    /// Size of the coarsest matrix and its dense Cholesky factor (row-major lower triangle).
+    /// Size of the coarsest matrix and its dense Cholesky factor (row-major lower triangle;
+    /// double precision, it is small).
     coarse_n: usize,
     coarse_l: Vec<f64>,
 }
@@ -37,11 +106,13 @@ pub struct Amg {
 /// Right-hand side, iterate and residual of every level of one hierarchy (index = level; the
 /// coarsest last).
 pub struct AmgWork {
-    b: Vec<Vec<f64>>,
-    x: Vec<Vec<f64>>,
-    res: Vec<Vec<f64>>,
+    b: Vec<Vec<f32>>,
+    x: Vec<Vec<f32>>,
+    res: Vec<Vec<f32>>,
     /// Values before a hybrid smoothing sweep.
-    old: Vec<f64>,
+    old: Vec<f32>,
+    /// The coarsest level's solve in double.
+    coarse: Vec<f64>,
 }
 
 /// Aggregates of strongly connected nodes; returns the aggregate of each node and the count.
@@ -178,10 +249,10 @@ impl Amg {
             let r = p.transpose();
             let coarse = r.mul(&current.mul(&p));
             levels.push(Level {
-                a: current,
-                inv_diag,
-                p,
-                r,
+                a: Matrix32::from(&current),
+                inv_diag: inv_diag.iter().map(|&d| d as f32).collect(),
+                p: Matrix32::from(&p),
+                r: Matrix32::from(&r),
             });
             current = coarse;
         }
@@ -211,13 +282,14 @@ impl Amg {
             x: sizes.iter().map(|&n| vec![0.0; n]).collect(),
             res: sizes.iter().map(|&n| vec![0.0; n]).collect(),
             old: Vec::with_capacity(sizes[0]),
+            coarse: vec![0.0; self.coarse_n],
         }
     }
 
     /// z = M^-1 r by one V-cycle.
     pub fn apply(&self, w: &mut AmgWork, r: &[f64], z: &mut [f64]) {
         let depth = self.levels.len();
-        w.b[0].copy_from_slice(r);
+        w.b[0].iter_mut().zip(r).for_each(|(b, r)| *b = *r as f32);
         // Down: pre-smooth from zero, restrict the residual.
         for l in 0..depth {
             let lv = &self.levels[l];
@@ -239,20 +311,22 @@ impl Amg {
             x.iter_mut().zip(corr.iter()).for_each(|(x, c)| *x += c);
             gauss_seidel(&lv.a, &lv.inv_diag, &w.b[l], x, true, false, &mut w.old);
         }
-        z.copy_from_slice(&w.x[0]);
+        z.iter_mut()
+            .zip(&w.x[0])
+            .for_each(|(z, x)| *z = f64::from(*x));
     }
 
     fn coarse_solve(&self, w: &mut AmgWork) {
         let n = self.coarse_n;
         let l = &self.coarse_l;
-        let (b, x) = (&w.b[self.levels.len()], &mut w.x[self.levels.len()]);
+        let (b, x) = (&w.b[self.levels.len()], &mut w.coarse);
         for i in 0..n {
             let s: f64 = l[i * n..i * n + i]
                 .iter()
                 .zip(&x[..i])
                 .map(|(a, x)| a * x)
                 .sum();
-            x[i] = (b[i] - s) / l[i * n + i];
+            x[i] = (f64::from(b[i]) - s) / l[i * n + i];
         }
         // L^T x = y by rows of L (column sweeps of L^T): contiguous, where reading L^T's rows
         // would stride through the factor.
@@ -263,6 +337,10 @@ impl Amg {
                 *xk -= lik * xi;
             }
         }
+        let out = &mut w.x[self.levels.len()];
+        out.iter_mut()
+            .zip(x.iter())
+            .for_each(|(o, x)| *o = *x as f32);
     }
 }
 
@@ -284,19 +362,19 @@ fn sweep_blocks(rows: usize) -> usize {
 /// sweep. The backward hybrid sweep is still the adjoint of the forward one, so the V-cycle stays
 /// symmetric. `x_was_zero` skips the copy of the old values when the sweep starts from zero.
 fn gauss_seidel(
-    a: &Csr,
-    inv_diag: &[f64],
-    b: &[f64],
-    x: &mut [f64],
+    a: &Matrix32,
+    inv_diag: &[f32],
+    b: &[f32],
+    x: &mut [f32],
     backward: bool,
     x_was_zero: bool,
-    old: &mut Vec<f64>,
+    old: &mut Vec<f32>,
 ) {
     let blocks = sweep_blocks(a.rows);
     if blocks == 1 {
         let mut sweep = |i: usize| {
             let (c, v) = a.row(i);
-            let ax: f64 = c.iter().zip(v).map(|(&j, a)| a * x[j as usize]).sum();
+            let ax = sparse_dot(c, v, x);
             x[i] += (b[i] - ax) * inv_diag[i];
         };
         if backward {

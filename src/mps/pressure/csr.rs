@@ -13,6 +13,48 @@ pub(crate) const BLOCK: usize = 512;
 /// more than the arithmetic: 40k made the 0.02 m dam-break solve 20 % slower than 150k).
 pub(crate) const PARALLEL_MIN_NNZ: usize = 150_000;
 
+/// A stored column index.
+pub(crate) trait ColumnIndex: Copy {
+    fn index(self) -> usize;
+}
+
+impl ColumnIndex for u32 {
+    #[inline]
+    fn index(self) -> usize {
+        self as usize
+    }
+}
+
+impl ColumnIndex for usize {
+    #[inline]
+    fn index(self) -> usize {
+        self
+    }
+}
+
+/// sum_k v_k x[c_k] in four interleaved partial sums. One running sum is a chain of dependent
+/// additions (4 cycles each); four let the core overlap them. Measured on the dam-break PPE
+/// (best-decile times of 200 products): 34 against 45 us at 0.02 m, 100-117 against 136-142 us
+/// at 0.01 m. The order of the sums is fixed, so results are deterministic.
+#[inline]
+pub(crate) fn sparse_dot<I, T>(c: &[I], v: &[T], x: &[T]) -> T
+where
+    I: ColumnIndex,
+    T: Copy + Default + std::ops::Add<Output = T> + std::ops::Mul<Output = T>,
+{
+    let mut acc = [T::default(); 4];
+    let whole = c.len() & !3;
+    for (c4, v4) in c[..whole].chunks_exact(4).zip(v[..whole].chunks_exact(4)) {
+        for k in 0..4 {
+            acc[k] = acc[k] + v4[k] * x[c4[k].index()];
+        }
+    }
+    for (k, (&j, &a)) in c[whole..].iter().zip(&v[whole..]).enumerate() {
+        acc[k] = acc[k] + a * x[j.index()];
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3])
+}
+
 #[derive(Clone, Debug, Default)]
 pub struct Csr {
     pub rows: usize,

@@ -8,7 +8,7 @@
 //! size we measured. The sparse matrix-vector product runs in parallel, row by row
 //! (deterministic).
 
-use super::csr::{BLOCK, PARALLEL_MIN_NNZ};
+use super::csr::{BLOCK, PARALLEL_MIN_NNZ, sparse_dot};
 use crate::mps::parallel;
 use rayon::prelude::*;
 use sprs::CsMat;
@@ -44,11 +44,8 @@ pub fn multiply(a: &CsMat<f64>, x: &[f64], y: &mut [f64]) {
     let (indptr, indices, data) = (a.indptr(), a.indices(), a.data());
     let indptr = indptr.raw_storage();
     let row = |i: usize| {
-        let mut s = 0.0;
-        for k in indptr[i]..indptr[i + 1] {
-            s += data[k] * x[indices[k]];
-        }
-        s
+        let (s, e) = (indptr[i], indptr[i + 1]);
+        sparse_dot(&indices[s..e], &data[s..e], x)
     };
     if data.len() < PARALLEL_MIN_NNZ {
         y.iter_mut().enumerate().for_each(|(i, yi)| *yi = row(i));

@@ -8,8 +8,9 @@
 //! E of the others, M^-1 = S^T B S + E^T D^-1 E with B the SPD V-cycle, which is SPD, so the
 //! PCG stays a PCG and the answer is as accurate as before; only the iteration count can grow.
 //! It is rebuilt after `MAX_USES` solves or as soon as a solve needs clearly more iterations
-//! than the first one did; the solver builds the next one on another worker during each solve
-//! (`solve_building_next`), so in a run every solve uses the hierarchy of the sub-step before.
+//! than the first one did. In a run the solver builds the next one on another worker during
+//! every `BUILD_EVERY`-th solve (`solve_building_next`), so a solve uses a hierarchy one to
+//! `BUILD_EVERY` sub-steps old.
 //!
 //! The rebuild schedule depends only on the solver's state, and the hierarchy is a
 //! deterministic function of the matrix it was built from, which the state keeps: a restored
@@ -23,6 +24,13 @@ use std::sync::Arc;
 
 /// Solves with one hierarchy at most (measured on the dam break: see `scripts/bench`).
 pub const MAX_USES: u32 = 10;
+/// `solve_building_next` builds the next hierarchy during every BUILD_EVERY-th solve with one.
+/// A build costs about as much as a solve (4-5 ms at 0.02 m, 17 ms at 0.01 m on one core), and
+/// a solve that waits for it is bounded by it. Measured on the dam break (first 0.5 s at
+/// 0.02 m, 0.2 s at 0.01 m, sub-step ms, medians of interleaved runs on 2 cores): every solve
+/// 9.2 / 33.8 (8.8 / 9.1 PCG iterations), every 2nd 8.6 / 33.1, every 3rd 8.4 / 31.1 (9.4 /
+/// 9.6 iterations), every 4th 8.3 at 0.02 m (9.7 iterations).
+pub const BUILD_EVERY: u32 = 3;
 /// Rebuild once a solve needs more than GROWTH x the first solve's iterations + SLACK.
 const GROWTH: f64 = 1.5;
 const SLACK: usize = 2;
@@ -170,15 +178,14 @@ impl FrozenMultigrid {
         (report, mg)
     }
 
-    /// [`FrozenMultigrid::solve`] with a kept hierarchy, and meanwhile, on another worker, a
-    /// fresh hierarchy built from this system for the next solve, which is returned to keep.
-    /// Below `csr::PARALLEL_MIN_NNZ` the solve runs on one core, so the set-up costs no wall
-    /// time, and every solve uses a hierarchy one sub-step old (fewer iterations than one up to
-    /// `MAX_USES` old). Measured on the 1 s dam break at tolerance 3e-7: at 0.02 m 9.3
-    /// iterations a sub-step, against 10.1 without it at the looser 1e-6 used before; at
-    /// 0.01 m, where the solve runs on both cores and the build competes, still 10.4 against
-    /// 12.0 iterations and 154 s against 167 s. Deterministic: what is built depends only on the
-    /// system.
+    /// [`FrozenMultigrid::solve`] with a kept hierarchy; in its `BUILD_EVERY`-th solve also,
+    /// on another worker, a fresh hierarchy built from this system for the next solves, which
+    /// is returned to keep. Below `csr::PARALLEL_MIN_NNZ` the solve runs on one core, so the
+    /// set-up costs no wall time beyond the solve's. Measured on the 1 s dam break at tolerance
+    /// 3e-7 with a build during every solve (before `BUILD_EVERY`): at 0.02 m 9.3 iterations a
+    /// sub-step, against 10.1 without it at the looser 1e-6 used before; at 0.01 m 10.4 against
+    /// 12.0 and 154 s against 167 s. Deterministic: what is built depends only on the system,
+    /// when it is built only on the use count.
     pub fn solve_building_next(
         kept: Option<&Self>,
         system: &PressureSystem,
@@ -188,14 +195,14 @@ impl FrozenMultigrid {
         max_iterations: usize,
     ) -> (SolveReport, Self) {
         match kept {
-            None => Self::solve(None, system, rhs, x, tolerance, max_iterations),
-            Some(kept) => {
+            Some(kept) if kept.uses + 1 >= BUILD_EVERY => {
                 let ((report, _), next) = rayon::join(
                     || Self::solve(Some(kept), system, rhs, x, tolerance, max_iterations),
                     || Self::build(system),
                 );
                 (report, next)
             }
+            _ => Self::solve(kept, system, rhs, x, tolerance, max_iterations),
         }
     }
 
