@@ -67,9 +67,11 @@ def main():
     ap.add_argument("--wave-period", type=float, default=1.3)
     ap.add_argument("--depth", type=float, default=0.1, help="tank fill depth [m]; 0 = no tank")
     ap.add_argument("--spacing", type=float, default=0.02)
+    ap.add_argument("--wave-moment", type=float, default=None,
+                    help="wave moment amplitude [N m]; default: the ship model's")
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "ship_roll.csv"))
     a = ap.parse_args()
-    rows = couple(a.stop, a.step, a.wave_period, a.depth, a.spacing)
+    rows = couple(a.stop, a.step, a.wave_period, a.depth, a.spacing, wave_moment=a.wave_moment)
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
     with open(a.out, "w", newline="") as f:
         w = csv.writer(f)

@@ -3,7 +3,7 @@
 //! has no fmi2SetRealInputDerivatives, so the tank extrapolates the angle from its history; the
 //! fmpy master in examples/ship_roll.py passes the rate and acceleration as derivatives.)
 //!
-//! `scripts/build-fmu && cargo run --release --example ship_roll -- [stop seconds] [depth m]`
+//! `scripts/build-fmu && cargo run --release --example ship_roll -- [stop s] [depth m] [wave moment N m]`
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
@@ -40,6 +40,8 @@ fn main() {
         args.get(1).copied().unwrap_or(0.1),
         0.01,
     );
+    // Optional third argument: the wave moment amplitude [N m] (default: the ship model's).
+    let wave_moment = args.get(2).copied();
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fmu");
     let ship_fmu: Fmi2Import = fmi::import::from_path(dir.join("ShipRoll.fmu"))
         .expect("ShipRoll.fmu (run scripts/build-fmu)");
@@ -54,7 +56,11 @@ fn main() {
         vr(&ship_fmu, "roll.alpha"),
     );
     let (t_theta, t_moment) = (vr(&tank_fmu, "motion.theta"), vr(&tank_fmu, "moment.y"));
-    start(&mut ship, &[]);
+    let ship_start: Vec<_> = wave_moment
+        .map(|m| (vr(&ship_fmu, "wave.moment_amplitude"), m))
+        .into_iter()
+        .collect();
+    start(&mut ship, &ship_start);
     start(&mut tank, &[(vr(&tank_fmu, "fluid.depth"), depth)]);
     let steps = (stop / h).round() as usize;
     let (mut moment, mut late) = (0.0, Vec::new());
