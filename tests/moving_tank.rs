@@ -1,6 +1,7 @@
 //! A tank accelerated uniformly along x settles to a free surface tilted by atan(a/g), and the
 //! mean force on the tank is -m a + weight. A slow roll to 5 degrees and hold gives the
-//! analytic hydrostatic moment about the pivot.
+//! analytic hydrostatic moment about the pivot. A tank jerked sideways puts the impulse of
+//! linear potential flow (impulsive mass plus sloshing modes) on the tank.
 
 mod common;
 use common::*;
@@ -127,4 +128,115 @@ fn roll_and_hold_improved() {
 #[test]
 fn roll_and_hold_standard() {
     rolled(PressureScheme::Standard);
+}
+
+/// Impulse the fluid puts on a rectangular tank (length l, depth h, fluid mass m) from rest to
+/// time t under a horizontal acceleration a(s) that is zero after `tau`, in 2D linear potential
+/// flow: the impulsive mass follows the tank at once, each antisymmetric sloshing mode n (odd,
+/// k_n = n pi / l, omega_n^2 = g k_n tanh(k_n h)) as an oscillator of modal mass
+/// m_n = m 8 tanh(k_n h) / (k_n^3 l^2 h), and m_imp = m - sum m_n (Ibrahim 2005, Liquid
+/// Sloshing Dynamics, ch. 7). The fluid's momentum is m_imp v + sum m_n (v + dq_n/dt) with
+/// dq_n/dt = -int a(s) cos(omega_n (t - s)) ds, and the impulse on the tank is minus that:
+/// J(t) = -m_imp v(t) - sum m_n int_0^t a(s) (1 - cos(omega_n (t - s))) ds.
+fn modal_impulse(
+    l: f64,
+    h: f64,
+    m: f64,
+    g: f64,
+    accel: impl Fn(f64) -> f64,
+    tau: f64,
+    t: f64,
+) -> f64 {
+    let steps = 4000;
+    let end = t.min(tau);
+    let ds = end / steps as f64;
+    // Trapezoidal quadrature of a(s) w(t - s) over [0, end].
+    let integral = |w: &dyn Fn(f64) -> f64| -> f64 {
+        (0..=steps)
+            .map(|i| {
+                let s = i as f64 * ds;
+                let edge = if i == 0 || i == steps { 0.5 } else { 1.0 };
+                edge * accel(s) * w(t - s)
+            })
+            .sum::<f64>()
+            * ds
+    };
+    let velocity = integral(&|_| 1.0);
+    let (mut convective, mut modal_mass) = (0.0, 0.0);
+    for n in (1..400).step_by(2) {
+        let k = n as f64 * std::f64::consts::PI / l;
+        let m_n = m * 8.0 * (k * h).tanh() / (k * k * k * l * l * h);
+        let omega = (g * k * (k * h).tanh()).sqrt();
+        convective += m_n * integral(&|d| 1.0 - (omega * d).cos());
+        modal_mass += m_n;
+    }
+    -(m - modal_mass) * velocity - convective
+}
+
+/// A velocity step dv reached by a half-cosine acceleration pulse over tau; exact x, v, a.
+fn velocity_step(dv: f64, tau: f64) -> impl Fn(f64) -> TankKinematics {
+    move |t: f64| {
+        let k = std::f64::consts::PI / tau;
+        let (x, v, a) = if t < tau {
+            (
+                0.5 * dv * (t - (k * t).sin() / k),
+                0.5 * dv * (1.0 - (k * t).cos()),
+                0.5 * dv * k * (k * t).sin(),
+            )
+        } else {
+            (0.5 * dv * tau + dv * (t - tau), dv, 0.0)
+        };
+        TankKinematics {
+            pose: TankPose::new(x, 0.0, 0.0),
+            velocity: TankPose::new(v, 0.0, 0.0),
+            acceleration: TankPose::new(a, 0.0, 0.0),
+        }
+    }
+}
+
+/// A tank jerked sideways to 0.2 m/s within 20 ms, a fifteenth of the first sloshing period:
+/// the fluid takes up only its impulsive mass at once (a third of its mass in this shallow tank;
+/// the rest follows over the sloshing period), so the impulse on the tank is near -m_imp dv,
+/// not the rigid -m dv. Against the modal theory: the impulse over pulse and lag (to 2 tau)
+/// within 5 %; at the end of the pulse within 15 %, because the particle fluid lags the wall
+/// by a few milliseconds (measured -10 to -14 % there at l0 = 0.01 and 0.005 m, with the
+/// total caught up by 30 ms).
+fn impulsive_start(scheme: PressureScheme) {
+    let (l, h, l0) = (1.0, 0.3, 0.01);
+    let scene = tank(l, h, l0, vec![]);
+    let (m, g) = (scene.fluid_mass(), scene.gravity);
+    let (dv, tau) = (0.2, 0.02);
+    let motion = velocity_step(dv, tau);
+    let accel = |t: f64| motion(t).acceleration.x;
+    let mut s = solver(scene, scheme);
+    let mut impulse = 0.0;
+    for (t0, t1) in [(0.0, tau), (tau, 2.0 * tau)] {
+        let r = s
+            .advance_to(t1, &motion)
+            .unwrap_or_else(|e| panic!("{scheme:?}: {e}"));
+        impulse += r.force.x * (t1 - t0);
+        let exact = modal_impulse(l, h, m, g, accel, tau, t1);
+        let error = (impulse - exact) / exact;
+        println!(
+            "{scheme:?}: impulse to {:.0} ms {impulse:.3} N s vs modal theory {exact:.3} N s ({:+.1} %; rigid -m dv {:.1})",
+            1e3 * t1,
+            100.0 * error,
+            -m * dv
+        );
+        let bound = if t1 > tau { 0.05 } else { 0.15 };
+        assert!(
+            error.abs() <= bound,
+            "{scheme:?}: to {t1} s {impulse} vs {exact}"
+        );
+    }
+}
+
+#[test]
+fn impulsive_start_improved() {
+    impulsive_start(PressureScheme::Improved);
+}
+
+#[test]
+fn impulsive_start_standard() {
+    impulsive_start(PressureScheme::Standard);
 }
