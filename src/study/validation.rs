@@ -275,10 +275,12 @@ impl TankMotion for ResonantBurst {
     }
 }
 
-/// Sway amplitudes of the resonant bursts of the sloshing-period ensemble [m]. Six runs: the
-/// single runs scatter with a standard deviation of about 1.4 % of the period, so three gave a
-/// mean good to only +-0.8 % against a 3 % limit (a rounding-level change moved it by 2 %).
-pub const SLOSHING_BURST_AMPLITUDES: [f64; 6] = [0.0044, 0.0046, 0.0048, 0.0050, 0.0052, 0.0054];
+/// Sway amplitudes of the resonant bursts of the sloshing-period ensemble [m]. At half these
+/// (4.4-5.4 mm) the wave, about one spacing high at l0 = 0.01 m, decayed into particle noise
+/// within the fit window and single runs scattered with a standard deviation of 1.7 % (-4.6 %
+/// to +0.6 %) against a 3 % limit; at these the runs scatter by 0.3 % (improved, l0 = 0.01 m),
+/// and bursts 1.5 times larger again gave the same period (-1.6 %, -2.0 %): still linear.
+pub const SLOSHING_BURST_AMPLITUDES: [f64; 6] = [0.0088, 0.0092, 0.0096, 0.0100, 0.0104, 0.0108];
 
 /// First-mode periods of a sloshing ensemble against linear theory.
 #[derive(Clone, Debug)]
@@ -309,9 +311,11 @@ impl SloshingPeriods {
 /// horizontal centre of mass of the fluid in the tank frame (about 0.4 x the wave amplitude for
 /// the first mode): it averages over every particle, where a surface gauge sees single
 /// particles. One run is not enough: the particle model's free oscillation varies from cycle to
-/// cycle, and runs that differ only in rounding (PPE tolerance, preconditioner) scatter by
-/// several per cent, so the measure is the mean of an ensemble of bursts of slightly different
-/// amplitude (waves of about 1.2 cm, ka = 0.08: linear).
+/// cycle, and runs that differ only in rounding (PPE tolerance, preconditioner) scatter (by
+/// several per cent with waves one spacing high), so the measure is the mean of an ensemble of
+/// bursts of slightly different
+/// amplitude (waves of about 2.3 cm at the start of the fit, k a = 0.15, where a standing
+/// wave's nonlinear frequency shift is a few tenths of a per cent).
 pub fn sloshing_periods(settings: SolverSettings, l0: f64) -> Result<SloshingPeriods, String> {
     let (l, h) = (0.5, 0.25);
     let scene = tank(l, h, l0);
