@@ -94,6 +94,9 @@ pub fn cell_order(pos: &[Vec2], cell: f64) -> Vec<u32> {
 pub fn build(pos: &[Vec2], n_query: usize, radius: f64) -> NeighbourList {
     assert!(pos.len() < u32::MAX as usize);
     let grid = CellGrid::build(pos, radius);
+    // The candidates' positions in cell order: the inner loop below then streams through
+    // memory instead of gathering pos[j] from wherever particle j is stored.
+    let sorted_pos: Vec<Vec2> = grid.sorted.iter().map(|&j| pos[j as usize]).collect();
     let r2 = radius * radius;
     let chunks: Vec<(Vec<u32>, Vec<u32>)> = (0..n_query.div_ceil(CHUNK))
         .into_par_iter()
@@ -111,11 +114,17 @@ pub fn build(pos: &[Vec2], n_query: usize, radius: f64) -> NeighbourList {
                     let (x0, x1) = (cx.saturating_sub(1), (cx + 1).min(grid.nx - 1));
                     let (a, b) = (grid.cell_start[row + x0], grid.cell_start[row + x1 + 1]);
                     // Cells x0..=x1 of one row are contiguous in the sorted array.
-                    for &j in &grid.sorted[a as usize..b as usize] {
-                        if j as usize != i && (pos[j as usize] - p).norm_squared() < r2 {
-                            index.push(j);
-                        }
+                    // Branch-free: about a third of the candidates pass, at random, so an `if`
+                    // mispredicts often; every candidate is written, the count advances by the
+                    // test.
+                    let (a, b) = (a as usize, b as usize);
+                    let mut len = index.len();
+                    index.resize(len + (b - a), 0);
+                    for (&j, q) in grid.sorted[a..b].iter().zip(&sorted_pos[a..b]) {
+                        index[len] = j;
+                        len += usize::from(j as usize != i && (q - p).norm_squared() < r2);
                     }
+                    index.truncate(len);
                 }
                 counts.push((index.len() - before) as u32);
             }
@@ -159,35 +168,48 @@ struct PairChunk {
 }
 
 impl PairChunk {
-    fn with_capacity(particles: usize) -> Self {
-        let cap = particles * 14;
-        let mut start = Vec::with_capacity(particles + 1);
-        start.push(0);
-        Self {
-            start,
-            index: Vec::with_capacity(cap),
-            offset: Vec::with_capacity(cap),
-            distance: Vec::with_capacity(cap),
-            weight: Vec::with_capacity(cap),
+    /// The pairs inside `re` of particles `range`, from their skin candidates in `list`.
+    ///
+    /// Branch-free: about a third of the candidates lie outside re, at random, so testing each
+    /// with an `if` mispredicts often. Every candidate is written at the end of the arrays
+    /// (sized for all of them) and the length advances by the test; most candidates are pairs,
+    /// so weighing the others too costs less than the mispredictions did.
+    fn build(
+        position: &[Vec2],
+        list: &NeighbourList,
+        range: std::ops::Range<usize>,
+        re: f64,
+    ) -> Self {
+        let candidates = (list.start[range.end] - list.start[range.start]) as usize;
+        let mut c = Self {
+            start: Vec::with_capacity(range.len() + 1),
+            index: vec![0; candidates],
+            offset: vec![Vec2::zeros(); candidates],
+            distance: vec![0.0; candidates],
+            weight: vec![0.0; candidates],
+        };
+        c.start.push(0);
+        let re2 = re * re;
+        let mut len = 0;
+        for i in range {
+            let pi = position[i];
+            for &j in list.of(i) {
+                let r_ij = position[j as usize] - pi;
+                let r2 = r_ij.norm_squared();
+                let r = r2.sqrt();
+                c.index[len] = j;
+                c.offset[len] = r_ij;
+                c.distance[len] = r;
+                c.weight[len] = weight(r, re);
+                len += usize::from(r2 < re2);
+            }
+            c.start.push(len as u32);
         }
-    }
-
-    #[inline]
-    fn push(&mut self, j: u32, r_ij: Vec2, re: f64) {
-        // Most skin candidates lie outside re: compare squares, take the root only for pairs.
-        let r2 = r_ij.norm_squared();
-        if r2 < re * re {
-            let r = r2.sqrt();
-            self.index.push(j);
-            self.offset.push(r_ij);
-            self.distance.push(r);
-            self.weight.push(weight(r, re));
-        }
-    }
-
-    /// Closes the current particle's pairs.
-    fn end_particle(&mut self) {
-        self.start.push(self.index.len() as u32);
+        c.index.truncate(len);
+        c.offset.truncate(len);
+        c.distance.truncate(len);
+        c.weight.truncate(len);
+        c
     }
 }
 
@@ -199,15 +221,7 @@ impl Pairs {
             .into_par_iter()
             .map(|c| {
                 let range = c * CHUNK..((c + 1) * CHUNK).min(n_query);
-                let mut chunk = PairChunk::with_capacity(range.len());
-                for i in range {
-                    let pi = position[i];
-                    for &j in list.of(i) {
-                        chunk.push(j, position[j as usize] - pi, re);
-                    }
-                    chunk.end_particle();
-                }
-                chunk
+                PairChunk::build(position, list, range, re)
             })
             .collect();
         Self { chunks }

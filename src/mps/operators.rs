@@ -161,12 +161,12 @@ pub fn laplacian_vector_from_list(
 ) -> Vec2 {
     let (re, xi) = (lattice.re, position[i]);
     let mut s = Vec2::zeros();
+    // Every skin candidate is weighed (zero outside re) rather than tested with a branch: about
+    // a third lie outside re, at random, and the mispredicted branch cost more than the root.
     for &j in list.of(i) {
         let j = j as usize;
-        let r2 = (position[j] - xi).norm_squared();
-        if r2 < re * re {
-            s += (u[j] - u[i]) * weight(r2.sqrt(), re);
-        }
+        let r = (position[j] - xi).norm();
+        s += (u[j] - u[i]) * weight(r, re);
     }
     s * laplacian_coefficient(lattice)
 }
