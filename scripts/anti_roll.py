@@ -7,9 +7,10 @@ linear theory as the motion gets small. Writes docs/anti-roll.csv and docs/anti-
     .venv/bin/python scripts/anti_roll.py            (about 15 minutes on 2 cores)
     .venv/bin/python scripts/anti_roll.py --replot   (redraw from docs/anti-roll.csv)
 
-The particle model's own sloshing damping (free decay of the tuned tank after a resonant burst,
-fitted; numerical dissipation at this resolution) is measured too, and the linear theory is drawn
-once more with that modal damping, to separate what damping explains from what it does not.
+The particle model's own sloshing damping (numerical dissipation at this resolution) is measured
+too: the free decay of the tuned tank's horizontal force after resonant sway bursts, fitted, as
+the mean of four bursts of slightly different amplitude. The linear theory is drawn once more
+with that modal damping, to separate what damping explains from what it does not.
 
 Each point is a 25 s coupled run (fmpy master of examples/ship_roll.py, 10 ms steps, l0 = 0.02 m).
 Two amplitudes are kept: the response at the wave frequency (least-squares fit of sin/cos over the
@@ -78,42 +79,60 @@ def linear(period, depth, moment, ship, damping_ratio=0.0):
     return ship_roll_amplitude(2 * math.pi / period, wave_moment=moment, tank=tank, **ship)
 
 
-def sloshing_damping(depth=0.3, spacing=0.02, amplitude=0.004, step=0.01):
-    """Damping ratio of the particle model's first sloshing mode: a resonant sway burst of three
-    periods (sin^2 envelope), then the free decay of the end-gauge difference over six periods,
-    fitted with exp(-d t)(A cos wt + B sin wt) + C; returns (zeta = d / w, fitted period)."""
-    fmu, vr = open_slave("MpsTank", {"fluid.depth": depth, "particle.spacing": spacing, "gauge[1].x": 0.05,
-                                     "gauge[2].x": TANK["length"] - 0.05})
+# Sway amplitudes of the damping ensemble [m]: waves of about two spacings at l0 = 0.02 m. A
+# single 4 mm burst, used before, left a sub-particle wave whose fitted damping ratio went from
+# 0.31 to 0.000 between versions (the same lesson as the sloshing period's, src/study/validation.rs).
+DAMPING_BURSTS = (0.016, 0.018, 0.020, 0.022)
+
+
+def free_decay(amplitude, depth=0.3, spacing=0.02, step=0.01):
+    """One resonant sway burst of three periods (sin^2 envelope), then the tank at rest for three
+    periods; returns the times after the burst and the fluid's horizontal force on the tank, which
+    is -M x_cm'' of the whole fluid (an average over every particle, unlike a gauge)."""
+    fmu, vr = open_slave("MpsTank", {"fluid.depth": depth, "particle.spacing": spacing})
     sigma = sloshing_frequency(TANK["length"], depth)
     period = 2 * math.pi / sigma
     duration = 3 * period
     sway = burst(amplitude, sigma, duration)
-    ts, eta = [], []
-    for n in range(int((duration + 6 * period) / step)):
+    ts, fx = [], []
+    for n in range(int((duration + 3 * period) / step)):
         t = (n + 1) * step
         x, v, a = sway(t)
         fmu.setReal([vr["motion.x"]], [x])
         fmu.setRealInputDerivatives([vr["motion.x"]] * 2, [1, 2], [v, a])
         fmu.doStep(currentCommunicationPoint=n * step, communicationStepSize=step)
         if t > duration:
-            g1, g2 = fmu.getReal([vr["gauge[1].elevation"], vr["gauge[2].elevation"]])
             ts.append(t - duration)
-            eta.append(g1 - g2)
+            fx.append(fmu.getReal([vr["force.x"]])[0])
     fmu.terminate()
     fmu.freeInstance()
-    ts, eta = np.array(ts), np.array(eta)
+    return np.array(ts), np.array(fx), period
+
+
+def fit_decay(job):
+    """Fits exp(-d t)(A cos wt + B sin wt) + C to one free decay; returns (zeta = d / w, period)."""
+    ts, y, period = free_decay(job)
     best = (np.inf, period, 0.0)
     for per in np.linspace(0.8 * period, 1.2 * period, 161):
         w = 2 * math.pi / per
-        for d in np.linspace(0.0, 2.0, 161):
+        for d in np.linspace(0.0, 3.0, 151):
             e = np.exp(-d * ts)
             basis = np.column_stack([e * np.cos(w * ts), e * np.sin(w * ts), np.ones_like(ts)])
-            c, *_ = np.linalg.lstsq(basis, eta, rcond=None)
-            r = float(np.sum((basis @ c - eta) ** 2))
+            c, *_ = np.linalg.lstsq(basis, y, rcond=None)
+            r = float(np.sum((basis @ c - y) ** 2))
             if r < best[0]:
                 best = (r, per, d)
     _, per, d = best
     return d / (2 * math.pi / per), per
+
+
+def sloshing_damping():
+    """Damping ratio and period of the particle model's first sloshing mode at the tuned 0.3 m
+    fill: the mean of an ensemble of free decays after bursts of slightly different amplitude;
+    returns (mean zeta, its standard deviation over the runs, mean period)."""
+    fits = parallel_map(fit_decay, list(DAMPING_BURSTS))
+    zetas = np.array([z for z, _ in fits])
+    return float(zetas.mean()), float(zetas.std(ddof=1)), float(np.mean([p for _, p in fits])), fits
 
 
 def main():
@@ -136,8 +155,10 @@ def main():
                         "roll_half_peak_to_peak_rad", "linear_theory_rad"])
             for p, d, m, a, pp in results:
                 w.writerow([p, d, m, a, pp, linear(p, d, m, ship)])
-    zeta, slosh_period = sloshing_damping()
-    print(f"particle model's first sloshing mode at 0.3 m: period {slosh_period:.4f} s, damping ratio {zeta:.4f}")
+    zeta, zeta_sd, slosh_period, fits = sloshing_damping()
+    runs = ", ".join(f"{z:.3f}" for z, _ in fits)
+    print(f"particle model's first sloshing mode at 0.3 m: period {slosh_period:.4f} s, damping ratio "
+          f"{zeta:.4f} +- {zeta_sd:.4f} (sd over {len(fits)} bursts: {runs})")
 
     fig, ax = plt.subplots(figsize=(9, 5.5))
     fine = np.linspace(0.85, 2.7, 400)
