@@ -109,9 +109,10 @@ def free_decay(amplitude, depth=0.3, spacing=0.02, step=0.01):
     return np.array(ts), np.array(fx), period
 
 
-def fit_decay(job):
-    """Fits exp(-d t)(A cos wt + B sin wt) + C to one free decay; returns (zeta = d / w, period)."""
-    ts, y, period = free_decay(job)
+def fit_decay(amplitude):
+    """Fits exp(-d t)(A cos wt + B sin wt) + C to the free decay after a burst of `amplitude`;
+    returns (zeta = d / w, period)."""
+    ts, y, period = free_decay(amplitude)
     best = (np.inf, period, 0.0)
     for per in np.linspace(0.8 * period, 1.2 * period, 161):
         w = 2 * math.pi / per
@@ -129,7 +130,8 @@ def fit_decay(job):
 def sloshing_damping():
     """Damping ratio and period of the particle model's first sloshing mode at the tuned 0.3 m
     fill: the mean of an ensemble of free decays after bursts of slightly different amplitude;
-    returns (mean zeta, its standard deviation over the runs, mean period)."""
+    returns (mean zeta, its standard deviation over the runs, mean period, each run's
+    (zeta, period))."""
     fits = parallel_map(fit_decay, list(DAMPING_BURSTS))
     zetas = np.array([z for z, _ in fits])
     return float(zetas.mean()), float(zetas.std(ddof=1)), float(np.mean([p for _, p in fits])), fits

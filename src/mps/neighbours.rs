@@ -94,9 +94,6 @@ pub fn cell_order(pos: &[Vec2], cell: f64) -> Vec<u32> {
 pub fn build(pos: &[Vec2], n_query: usize, radius: f64) -> NeighbourList {
     assert!(pos.len() < u32::MAX as usize);
     let grid = CellGrid::build(pos, radius);
-    // The candidates' positions in cell order: the inner loop below then streams through
-    // memory instead of gathering pos[j] from wherever particle j is stored.
-    let sorted_pos: Vec<Vec2> = grid.sorted.iter().map(|&j| pos[j as usize]).collect();
     let r2 = radius * radius;
     let chunks: Vec<(Vec<u32>, Vec<u32>)> = (0..n_query.div_ceil(CHUNK))
         .into_par_iter()
@@ -112,16 +109,17 @@ pub fn build(pos: &[Vec2], n_query: usize, radius: f64) -> NeighbourList {
                 for y in cy.saturating_sub(1)..=(cy + 1).min(grid.ny - 1) {
                     let row = y * grid.nx;
                     let (x0, x1) = (cx.saturating_sub(1), (cx + 1).min(grid.nx - 1));
-                    let (a, b) = (grid.cell_start[row + x0], grid.cell_start[row + x1 + 1]);
                     // Cells x0..=x1 of one row are contiguous in the sorted array.
+                    let a = grid.cell_start[row + x0] as usize;
+                    let b = grid.cell_start[row + x1 + 1] as usize;
                     // Branch-free: about a third of the candidates pass, at random, so an `if`
                     // mispredicts often; every candidate is written, the count advances by the
                     // test.
-                    let (a, b) = (a as usize, b as usize);
                     let mut len = index.len();
                     index.resize(len + (b - a), 0);
-                    for (&j, q) in grid.sorted[a..b].iter().zip(&sorted_pos[a..b]) {
+                    for &j in &grid.sorted[a..b] {
                         index[len] = j;
+                        let q = pos[j as usize];
                         len += usize::from(j as usize != i && (q - p).norm_squared() < r2);
                     }
                     index.truncate(len);

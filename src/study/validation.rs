@@ -313,9 +313,8 @@ impl SloshingPeriods {
 /// particles. One run is not enough: the particle model's free oscillation varies from cycle to
 /// cycle, and runs that differ only in rounding (PPE tolerance, preconditioner) scatter (by
 /// several per cent with waves one spacing high), so the measure is the mean of an ensemble of
-/// bursts of slightly different
-/// amplitude (waves of about 2.3 cm at the start of the fit, k a = 0.15, where a standing
-/// wave's nonlinear frequency shift is a few tenths of a per cent).
+/// bursts of slightly different amplitude (waves of about 2.3 cm at the start of the fit,
+/// k a = 0.15, where a standing wave's nonlinear frequency shift is a few tenths of a per cent).
 pub fn sloshing_periods(settings: SolverSettings, l0: f64) -> Result<SloshingPeriods, String> {
     let (l, h) = (0.5, 0.25);
     let scene = tank(l, h, l0);
