@@ -27,3 +27,12 @@ pub fn dot(a: &[f64], b: &[f64]) -> f64 {
         .collect();
     partial.iter().sum()
 }
+
+/// sum_i f(i) over `rows` in the blocks of [`dot`] (from the range's start), so that the whole
+/// range gives the bits of `dot` and a team's members, each summing its rows, a fixed order.
+pub fn sum_rows(rows: std::ops::Range<usize>, f: impl Fn(usize) -> f64) -> f64 {
+    let end = rows.end;
+    rows.step_by(BLOCK)
+        .map(|s| (s..(s + BLOCK).min(end)).map(&f).sum::<f64>())
+        .sum()
+}

@@ -27,7 +27,7 @@ use super::scene::{SceneConfig, SceneError, Wall};
 use super::scheme::{self, GradientModel, SchemeOptions, SourceModel};
 use super::{DIM, Vec2};
 use rayon::prelude::*;
-use std::sync::Arc;
+use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
 /// Numerical settings, separate from the physical scene.
@@ -165,6 +165,9 @@ pub struct Solver {
     /// runs inside it, started from one of its workers: handing each loop from an outside
     /// thread to a pool costs 20-150 us on a 2-core VM, more than most loops' work.
     pub(crate) pool: Arc<rayon::ThreadPool>,
+    /// Held for an advance, so clones that share the pool take turns: the PPE team
+    /// (`pressure::team`) needs every worker of the pool at once.
+    pub(crate) pool_turn: Arc<Mutex<()>>,
 }
 
 /// Sub-steps between two re-sorts of the fluid particles by cell. Sorting costs about one pair
@@ -252,6 +255,7 @@ impl Solver {
             sensor_particles,
             ppe_multigrid: None,
             pool: Arc::new(pool),
+            pool_turn: Arc::new(Mutex::new(())),
         };
         let p = solver.sensor_pressures();
         solver.last.sensor_max = p.clone();
@@ -345,7 +349,9 @@ impl Solver {
             self.last.clone(),
             self.ppe_multigrid.clone(),
         );
-        let pool = Arc::clone(&self.pool);
+        let (pool, turn) = (Arc::clone(&self.pool), Arc::clone(&self.pool_turn));
+        // A clone that panicked inside its advance left nothing behind that needs the lock.
+        let _turn = turn.lock().unwrap_or_else(|e| e.into_inner());
         match pool.install(|| self.advance_inner(t_end, motion)) {
             Ok(()) => Ok(&self.last),
             Err(e) => {

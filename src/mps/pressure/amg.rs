@@ -14,9 +14,10 @@
 //! 1.10-1.38 ms against 1.27-1.53 ms in double (best deciles of interleaved runs); at 0.02 m,
 //! where everything fits, the same time.
 
-use super::csr::{BLOCK, Csr, PARALLEL_MIN_NNZ, sparse_dot};
-use rayon::prelude::*;
+use super::csr::{Csr, sparse_dot};
+use super::team::{Gather, Member, SharedVec};
 use sprs::CsMat;
+use std::sync::Mutex;
 
 /// Strength threshold: |a_ij| >= THETA sqrt(a_ii a_jj).
 const THETA: f64 = 0.08;
@@ -53,10 +54,6 @@ impl Matrix32 {
         }
     }
 
-    fn nnz(&self) -> usize {
-        self.val.len()
-    }
-
     #[inline]
     fn row(&self, i: usize) -> (&[u32], &[f32]) {
         let (s, e) = (self.ptr[i] as usize, self.ptr[i + 1] as usize);
@@ -64,34 +61,36 @@ impl Matrix32 {
     }
 
     #[inline]
-    fn row_dot(&self, i: usize, x: &[f32]) -> f32 {
+    fn row_dot<X: Gather<f32> + ?Sized>(&self, i: usize, x: &X) -> f32 {
         let (c, v) = self.row(i);
         sparse_dot(c, v, x)
     }
 
-    /// y = f(i, row i . x) for every row, in parallel blocks once the matrix is large enough.
-    fn rows_into(&self, x: &[f32], y: &mut [f32], f: impl Fn(usize, f32) -> f32 + Sync) {
-        if self.nnz() < PARALLEL_MIN_NNZ {
-            for (i, yi) in y.iter_mut().enumerate() {
-                *yi = f(i, self.row_dot(i, x));
-            }
-        } else {
-            y.par_chunks_mut(BLOCK).enumerate().for_each(|(b, ys)| {
-                for (k, yi) in ys.iter_mut().enumerate() {
-                    let i = b * BLOCK + k;
-                    *yi = f(i, self.row_dot(i, x));
-                }
-            });
+    /// This member's rows of the matrix (balanced by entries).
+    fn own(&self, m: &Member) -> std::ops::Range<usize> {
+        m.rows_by_entries(&self.ptr)
+    }
+
+    /// y_i = f(i, row i . x) for this member's rows.
+    fn rows_into(
+        &self,
+        m: &Member,
+        x: &SharedVec<f32>,
+        y: &SharedVec<f32>,
+        f: impl Fn(usize, f32) -> f32,
+    ) {
+        for i in self.own(m) {
+            y.set(i, f(i, self.row_dot(i, x)));
         }
     }
 
-    fn mul_vec(&self, x: &[f32], y: &mut [f32]) {
-        self.rows_into(x, y, |_, ax| ax);
+    fn mul_vec(&self, m: &Member, x: &SharedVec<f32>, y: &SharedVec<f32>) {
+        self.rows_into(m, x, y, |_, ax| ax);
     }
 
     /// y = b - A x.
-    fn residual(&self, b: &[f32], x: &[f32], y: &mut [f32]) {
-        self.rows_into(x, y, |i, ax| b[i] - ax);
+    fn residual(&self, m: &Member, b: &SharedVec<f32>, x: &SharedVec<f32>, y: &SharedVec<f32>) {
+        self.rows_into(m, x, y, |i, ax| b.get(i) - ax);
     }
 }
 
@@ -104,15 +103,25 @@ pub struct Amg {
 }
 
 /// Right-hand side, iterate and residual of every level of one hierarchy (index = level; the
-/// coarsest last).
+/// coarsest last), shared by the members of a team (see `super::team`).
 pub struct AmgWork {
-    b: Vec<Vec<f32>>,
-    x: Vec<Vec<f32>>,
-    res: Vec<Vec<f32>>,
-    /// Values before a hybrid smoothing sweep.
-    old: Vec<f32>,
-    /// The coarsest level's solve in double.
-    coarse: Vec<f64>,
+    b: Vec<SharedVec<f32>>,
+    x: Vec<SharedVec<f32>>,
+    res: Vec<SharedVec<f32>>,
+    /// The coarsest level's solve in double (the leader's alone).
+    coarse: Mutex<Vec<f64>>,
+}
+
+impl AmgWork {
+    /// The finest level's right-hand side: the cycle's input.
+    pub fn rhs(&self) -> &SharedVec<f32> {
+        &self.b[0]
+    }
+
+    /// The finest level's iterate: the cycle's output.
+    pub fn solution(&self) -> &SharedVec<f32> {
+        &self.x[0]
+    }
 }
 
 /// Aggregates of strongly connected nodes; returns the aggregate of each node and the count.
@@ -278,55 +287,71 @@ impl Amg {
             .chain(std::iter::once(self.coarse_n))
             .collect();
         AmgWork {
-            b: sizes.iter().map(|&n| vec![0.0; n]).collect(),
-            x: sizes.iter().map(|&n| vec![0.0; n]).collect(),
-            res: sizes.iter().map(|&n| vec![0.0; n]).collect(),
-            old: Vec::with_capacity(sizes[0]),
-            coarse: vec![0.0; self.coarse_n],
+            b: sizes.iter().map(|&n| SharedVec::zeros(n)).collect(),
+            x: sizes.iter().map(|&n| SharedVec::zeros(n)).collect(),
+            res: sizes.iter().map(|&n| SharedVec::zeros(n)).collect(),
+            coarse: Mutex::new(vec![0.0; self.coarse_n]),
         }
     }
 
-    /// z = M^-1 r by one V-cycle.
-    pub fn apply(&self, w: &mut AmgWork, r: &[f64], z: &mut [f64]) {
+    /// z = M^-1 r by one V-cycle, on the calling thread.
+    pub fn apply(&self, w: &AmgWork, r: &[f64], z: &mut [f64]) {
+        let b = w.rhs();
+        r.iter().enumerate().for_each(|(i, r)| b.set(i, *r as f32));
+        self.cycle(&Member::solo(), w);
+        let x = w.solution();
+        z.iter_mut()
+            .enumerate()
+            .for_each(|(i, z)| *z = f64::from(x.get(i)));
+    }
+
+    /// One V-cycle from `w.rhs()` into `w.solution()`, by every member of a team on its rows.
+    /// The members must have synchronised since they last read `w.solution()` and after they
+    /// wrote `w.rhs()`; the cycle ends synchronised.
+    pub fn cycle(&self, m: &Member, w: &AmgWork) {
         let depth = self.levels.len();
-        w.b[0].iter_mut().zip(r).for_each(|(b, r)| *b = *r as f32);
+        let mut view = Vec::new();
         // Down: pre-smooth from zero, restrict the residual.
         for l in 0..depth {
             let lv = &self.levels[l];
-            let (x, b, res) = (&mut w.x[l], &w.b[l], &mut w.res[l]);
-            x.iter_mut().for_each(|v| *v = 0.0);
-            gauss_seidel(&lv.a, &lv.inv_diag, b, x, false, true, &mut w.old);
-            lv.a.residual(b, x, res);
-            let next = &mut w.b[l + 1];
-            lv.r.mul_vec(&w.res[l], next);
+            let (x, b, res) = (&w.x[l], &w.b[l], &w.res[l]);
+            lv.a.own(m).for_each(|i| x.set(i, 0.0));
+            gauss_seidel(m, &lv.a, &lv.inv_diag, b, x, false, &mut view);
+            m.sync();
+            lv.a.residual(m, b, x, res);
+            m.sync();
+            lv.r.mul_vec(m, res, &w.b[l + 1]);
+            m.sync();
         }
-        self.coarse_solve(w);
+        if m.is_leader() {
+            self.coarse_solve(w);
+        }
+        m.sync();
         // Up: prolongate the correction, post-smooth backward (the adjoint of the pre-smoother).
         for l in (0..depth).rev() {
             let lv = &self.levels[l];
-            let (fine, coarse) = w.x.split_at_mut(l + 1);
-            let corr = &mut w.res[l];
-            lv.p.mul_vec(&coarse[0], corr);
-            let x = &mut fine[l];
-            x.iter_mut().zip(corr.iter()).for_each(|(x, c)| *x += c);
-            gauss_seidel(&lv.a, &lv.inv_diag, &w.b[l], x, true, false, &mut w.old);
+            let (x, coarse) = (&w.x[l], &w.x[l + 1]);
+            for i in lv.a.own(m) {
+                x.set(i, x.get(i) + lv.p.row_dot(i, coarse));
+            }
+            m.sync();
+            gauss_seidel(m, &lv.a, &lv.inv_diag, &w.b[l], x, true, &mut view);
+            m.sync();
         }
-        z.iter_mut()
-            .zip(&w.x[0])
-            .for_each(|(z, x)| *z = f64::from(*x));
     }
 
-    fn coarse_solve(&self, w: &mut AmgWork) {
+    fn coarse_solve(&self, w: &AmgWork) {
         let n = self.coarse_n;
         let l = &self.coarse_l;
-        let (b, x) = (&w.b[self.levels.len()], &mut w.coarse);
+        let b = &w.b[self.levels.len()];
+        let mut x = w.coarse.lock().unwrap_or_else(|e| e.into_inner());
         for i in 0..n {
             let s: f64 = l[i * n..i * n + i]
                 .iter()
                 .zip(&x[..i])
                 .map(|(a, x)| a * x)
                 .sum();
-            x[i] = (f64::from(b[i]) - s) / l[i * n + i];
+            x[i] = (f64::from(b.get(i)) - s) / l[i * n + i];
         }
         // L^T x = y by rows of L (column sweeps of L^T): contiguous, where reading L^T's rows
         // would stride through the factor.
@@ -337,82 +362,47 @@ impl Amg {
                 *xk -= lik * xi;
             }
         }
-        let out = &mut w.x[self.levels.len()];
-        out.iter_mut()
-            .zip(x.iter())
-            .for_each(|(o, x)| *o = *x as f32);
+        let out = &w.x[self.levels.len()];
+        x.iter()
+            .enumerate()
+            .for_each(|(i, x)| out.set(i, *x as f32));
     }
 }
 
-/// Rows per block of the hybrid Gauss-Seidel sweep, at least. Measured on the 0.02 m dam break
-/// (4.7k unknowns): two blocks of 2.4k made the solve 20 % slower than one serial sweep (the
-/// fork costs more than half a sweep, and the blocks weaken the smoother).
-const GS_BLOCK_MIN: usize = 8192;
-
-/// Row blocks for a smoothing sweep: one per worker thread (fewer for small levels). The blocks
-/// depend only on the size and the thread count, so results do too.
-fn sweep_blocks(rows: usize) -> usize {
-    rayon::current_num_threads().min(rows / GS_BLOCK_MIN).max(1)
-}
-
-/// One Gauss-Seidel sweep, forward or backward (the pair makes the V-cycle symmetric).
+/// One Gauss-Seidel sweep over this member's rows, forward from zero or backward from the
+/// current x (the pair makes the V-cycle symmetric).
 ///
-/// With several blocks it is the hybrid ("processor-block") Gauss-Seidel of parallel AMG codes:
-/// inside a block rows see their block's new values, across blocks the values from before the
-/// sweep. The backward hybrid sweep is still the adjoint of the forward one, so the V-cycle stays
-/// symmetric. `x_was_zero` skips the copy of the old values when the sweep starts from zero.
+/// In a team it is the hybrid ("processor-block") Gauss-Seidel of parallel AMG codes: inside
+/// its rows a member sees its own new values, in the other members' rows their values from
+/// before the sweep. The backward hybrid sweep is still the adjoint of the forward one, so the
+/// V-cycle stays symmetric. A member sweeps a private copy of x (`view`), so the inner loop
+/// reads plain memory; alone it sweeps x itself.
 fn gauss_seidel(
+    m: &Member,
     a: &Matrix32,
     inv_diag: &[f32],
-    b: &[f32],
-    x: &mut [f32],
+    b: &SharedVec<f32>,
+    x: &SharedVec<f32>,
     backward: bool,
-    x_was_zero: bool,
-    old: &mut Vec<f32>,
+    view: &mut Vec<f32>,
 ) {
-    let blocks = sweep_blocks(a.rows);
-    if blocks == 1 {
-        let mut sweep = |i: usize| {
-            let (c, v) = a.row(i);
-            let ax = sparse_dot(c, v, x);
-            x[i] += (b[i] - ax) * inv_diag[i];
-        };
+    let own = a.own(m);
+    let order = |r: std::ops::Range<usize>| -> Box<dyn Iterator<Item = usize>> {
         if backward {
-            (0..a.rows).rev().for_each(&mut sweep);
+            Box::new(r.rev())
         } else {
-            (0..a.rows).for_each(&mut sweep);
+            Box::new(r)
         }
-        return;
-    }
-    old.clear();
-    if x_was_zero {
-        old.resize(a.rows, 0.0);
+    };
+    view.clear();
+    if backward {
+        view.extend((0..a.rows).map(|i| x.get(i)));
     } else {
-        old.extend_from_slice(x);
+        view.resize(a.rows, 0.0);
     }
-    let len = a.rows.div_ceil(blocks);
-    let old = &old[..];
-    x.par_chunks_mut(len).enumerate().for_each(|(blk, xb)| {
-        let lo = blk * len;
-        let hi = lo + xb.len();
-        let mut sweep = |i: usize| {
-            let (c, v) = a.row(i);
-            let mut ax = 0.0;
-            for (&j, a) in c.iter().zip(v) {
-                let j = j as usize;
-                let xj = if j >= lo && j < hi {
-                    xb[j - lo]
-                } else {
-                    old[j]
-                };
-                ax += a * xj;
-            }
-            xb[i - lo] += (b[i] - ax) * inv_diag[i];
-        };
-        if backward {
-            (lo..hi).rev().for_each(&mut sweep);
-        } else {
-            (lo..hi).for_each(&mut sweep);
-        }
-    });
+    for i in order(own.clone()) {
+        let ax = a.row_dot(i, &view[..]);
+        view[i] += (b.get(i) - ax) * inv_diag[i];
+    }
+    own.for_each(|i| x.set(i, view[i]));
 }

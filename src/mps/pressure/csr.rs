@@ -4,6 +4,7 @@
 //! the PPE; these run row blocks in parallel, each block in a fixed order, so results are
 //! deterministic whatever the thread count.
 
+use super::team::Gather;
 use rayon::prelude::*;
 use sprs::CsMat;
 
@@ -37,20 +38,21 @@ impl ColumnIndex for usize {
 /// (best-decile times of 200 products): 34 against 45 us at 0.02 m, 100-117 against 136-142 us
 /// at 0.01 m. The order of the sums is fixed, so results are deterministic.
 #[inline]
-pub(crate) fn sparse_dot<I, T>(c: &[I], v: &[T], x: &[T]) -> T
+pub(crate) fn sparse_dot<I, T, X>(c: &[I], v: &[T], x: &X) -> T
 where
     I: ColumnIndex,
     T: Copy + Default + std::ops::Add<Output = T> + std::ops::Mul<Output = T>,
+    X: Gather<T> + ?Sized,
 {
     let mut acc = [T::default(); 4];
     let whole = c.len() & !3;
     for (c4, v4) in c[..whole].chunks_exact(4).zip(v[..whole].chunks_exact(4)) {
         for k in 0..4 {
-            acc[k] = acc[k] + v4[k] * x[c4[k].index()];
+            acc[k] = acc[k] + v4[k] * x.at(c4[k].index());
         }
     }
     for (k, (&j, &a)) in c[whole..].iter().zip(&v[whole..]).enumerate() {
-        acc[k] = acc[k] + a * x[j.index()];
+        acc[k] = acc[k] + a * x.at(j.index());
     }
     (acc[0] + acc[1]) + (acc[2] + acc[3])
 }

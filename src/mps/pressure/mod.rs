@@ -9,6 +9,7 @@ pub mod amg;
 pub mod csr;
 pub mod pcg;
 pub mod reuse;
+pub mod team;
 
 use super::operators::Operators;
 use rayon::prelude::*;

@@ -9,6 +9,7 @@
 //! (deterministic).
 
 use super::csr::{BLOCK, PARALLEL_MIN_NNZ, sparse_dot};
+use super::team::{self, Member, SharedVec};
 use crate::mps::parallel;
 use rayon::prelude::*;
 use sprs::CsMat;
@@ -302,13 +303,108 @@ pub fn solve_with(
     }
 }
 
+/// A preconditioner that a team applies together (see `super::team`).
+pub trait TeamPreconditioner: Sync {
+    /// z = M^-1 r. Every member calls it, synchronised, with all of r written; on return this
+    /// member's rows of z are written (the others' after the next barrier).
+    fn apply(&self, m: &Member, r: &SharedVec<f64>, z: &SharedVec<f64>);
+}
+
+/// [`solve_with`] by a team of `size` threads, each member on its rows of every vector, which
+/// is the same algorithm with the same arithmetic: a team of one gives the bits of
+/// `solve_with`, a larger one its sums in another order.
+pub fn solve_team(
+    size: usize,
+    a: &CsMat<f64>,
+    b: &[f64],
+    x: &mut [f64],
+    tolerance: f64,
+    max_iterations: usize,
+    precondition: &impl TeamPreconditioner,
+) -> SolveReport {
+    let n = b.len();
+    let (indptr, indices, data) = (a.indptr(), a.indices(), a.data());
+    let indptr = indptr.raw_storage();
+    let row_dot = |i: usize, v: &SharedVec<f64>| {
+        let (s, e) = (indptr[i], indptr[i + 1]);
+        sparse_dot(&indices[s..e], &data[s..e], v)
+    };
+    let xs = SharedVec::from_slice(x);
+    let [r, z, p, q] = [(); 4].map(|_| SharedVec::<f64>::zeros(n));
+    let report = team::run(size, |m| {
+        let own = m.rows(n);
+        let own_entries = m.rows_by_entries(indptr);
+        let dot = |u: &SharedVec<f64>, v: &SharedVec<f64>| {
+            m.sum(parallel::sum_rows(own.clone(), |i| u.get(i) * v.get(i)))
+        };
+        let done = |iterations, r_norm: f64, b_norm: f64, converged| SolveReport {
+            iterations,
+            relative_residual: r_norm / b_norm,
+            converged,
+        };
+        let b_norm = m
+            .sum(parallel::sum_rows(own.clone(), |i| b[i] * b[i]))
+            .sqrt();
+        if b_norm == 0.0 {
+            own.clone().for_each(|i| xs.set(i, 0.0));
+            return SolveReport {
+                iterations: 0,
+                relative_residual: 0.0,
+                converged: true,
+            };
+        }
+        let target = tolerance * b_norm;
+        for i in own_entries.clone() {
+            r.set(i, b[i] - row_dot(i, &xs));
+        }
+        m.sync(); // r complete before members read it by other rows
+        let mut r_norm = dot(&r, &r).sqrt();
+        if r_norm <= target {
+            return done(0, r_norm, b_norm, true);
+        }
+        precondition.apply(m, &r, &z);
+        own.clone().for_each(|i| p.set(i, z.get(i)));
+        let mut rz = dot(&r, &z);
+        for it in 1..=max_iterations {
+            m.sync(); // p complete
+            for i in own_entries.clone() {
+                q.set(i, row_dot(i, &p));
+            }
+            m.sync(); // q complete
+            let pq = dot(&p, &q);
+            if pq.is_nan() || pq <= 0.0 || !pq.is_finite() {
+                return done(it, r_norm, b_norm, false);
+            }
+            let step = rz / pq;
+            for i in own.clone() {
+                xs.set(i, xs.get(i) + step * p.get(i));
+                r.set(i, r.get(i) + -step * q.get(i));
+            }
+            r_norm = dot(&r, &r).sqrt();
+            if r_norm <= target {
+                return done(it, r_norm, b_norm, true);
+            }
+            precondition.apply(m, &r, &z);
+            let rz_new = dot(&r, &z);
+            let beta = rz_new / rz;
+            rz = rz_new;
+            for i in own.clone() {
+                p.set(i, z.get(i) + beta * p.get(i));
+            }
+        }
+        done(max_iterations, r_norm, b_norm, false)
+    });
+    xs.copy_to(x);
+    report
+}
+
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use sprs::TriMat;
 
     /// 2D 5-point Laplacian with a Dirichlet boundary: SPD, with a known solution.
-    fn poisson(n: usize) -> CsMat<f64> {
+    pub(crate) fn poisson(n: usize) -> CsMat<f64> {
         let mut t = TriMat::new((n * n, n * n));
         for y in 0..n {
             for x in 0..n {

@@ -16,8 +16,9 @@
 //! deterministic function of the matrix it was built from, which the state keeps: a restored
 //! state therefore continues bit for bit.
 
-use super::amg::Amg;
-use super::pcg::{self, SolveReport};
+use super::amg::{Amg, AmgWork};
+use super::pcg::{self, SolveReport, TeamPreconditioner};
+use super::team::{Member, SharedVec};
 use super::{NOT_UNKNOWN, PressureSystem};
 use sprs::CsMat;
 use std::sync::Arc;
@@ -31,9 +32,17 @@ pub const MAX_USES: u32 = 10;
 /// 9.2 / 33.8 (8.8 / 9.1 PCG iterations), every 2nd 8.6 / 33.1, every 3rd 8.4 / 31.1 (9.4 /
 /// 9.6 iterations), every 4th 8.3 at 0.02 m (9.7 iterations).
 pub const BUILD_EVERY: u32 = 3;
+/// Fewest unknowns per member of a solve's team (`super::team`); smaller systems are solved
+/// on the calling thread.
+const TEAM_MIN_ROWS: usize = 1500;
 /// Rebuild once a solve needs more than GROWTH x the first solve's iterations + SLACK.
 const GROWTH: f64 = 1.5;
 const SLACK: usize = 2;
+
+/// Members of the team that solves a system of `n` unknowns with at most `threads` threads.
+fn team_size(n: usize, threads: usize) -> usize {
+    threads.min(n / TEAM_MIN_ROWS).max(1)
+}
 
 /// What a hierarchy was built from; enough to rebuild it exactly.
 #[derive(Clone, Debug, PartialEq)]
@@ -151,9 +160,9 @@ impl FrozenMultigrid {
     }
 
     /// Solves `system` from the guess in `x` with the `kept` hierarchy, or a fresh one when
-    /// there is none; a kept one that fails to converge (it may have drifted too far) gets one
-    /// retry with a fresh hierarchy. Returns the report and the hierarchy to keep, with this
-    /// solve counted.
+    /// there is none, on a team of at most `threads` threads; a kept one that fails to converge
+    /// (it may have drifted too far) gets one retry with a fresh hierarchy. Returns the report
+    /// and the hierarchy to keep, with this solve counted.
     pub fn solve(
         kept: Option<&Self>,
         system: &PressureSystem,
@@ -161,10 +170,12 @@ impl FrozenMultigrid {
         x: &mut [f64],
         tolerance: f64,
         max_iterations: usize,
+        threads: usize,
     ) -> (SolveReport, Self) {
         let run = |mg: &Self, x: &mut [f64]| {
             let m = mg.preconditioner(system);
-            pcg::solve_with(&system.matrix, rhs, x, tolerance, max_iterations, m)
+            let team = team_size(system.particle_of.len(), threads);
+            pcg::solve_team(team, &system.matrix, rhs, x, tolerance, max_iterations, &m)
         };
         let mut mg = kept.cloned().unwrap_or_else(|| Self::build(system));
         let start = (mg.uses > 0).then(|| x.to_vec());
@@ -194,24 +205,25 @@ impl FrozenMultigrid {
         tolerance: f64,
         max_iterations: usize,
     ) -> (SolveReport, Self) {
+        let (tol, max_it) = (tolerance, max_iterations);
         match kept {
+            // The build takes the other worker, so this solve runs on the calling thread alone.
             Some(kept) if kept.uses + 1 >= BUILD_EVERY => {
                 let ((report, _), next) = rayon::join(
-                    || Self::solve(Some(kept), system, rhs, x, tolerance, max_iterations),
+                    || Self::solve(Some(kept), system, rhs, x, tol, max_it, 1),
                     || Self::build(system),
                 );
                 (report, next)
             }
-            _ => Self::solve(kept, system, rhs, x, tolerance, max_iterations),
+            _ => {
+                let threads = rayon::current_num_threads();
+                Self::solve(kept, system, rhs, x, tol, max_it, threads)
+            }
         }
     }
 
     /// A preconditioner z = M^-1 r for `system` (which may differ from the source).
-    pub fn preconditioner<'a>(
-        &'a self,
-        system: &'a PressureSystem,
-    ) -> impl FnMut(&[f64], &mut [f64]) + 'a {
-        let n_old = self.amg.size();
+    pub fn preconditioner<'a>(&'a self, system: &'a PressureSystem) -> Mapped<'a> {
         // Old unknown of each new unknown, and the Jacobi fallback for unmapped ones.
         let map: Vec<u32> = system
             .particle_of
@@ -235,23 +247,98 @@ impl FrozenMultigrid {
                 }
             })
             .collect();
-        let mut work = self.amg.workspace();
-        let (mut r_old, mut z_old) = (vec![0.0; n_old], vec![0.0; n_old]);
-        move |r: &[f64], z: &mut [f64]| {
-            r_old.iter_mut().for_each(|v| *v = 0.0);
-            for (u, &o) in map.iter().enumerate() {
-                if o != NOT_UNKNOWN {
-                    r_old[o as usize] = r[u];
-                }
-            }
-            self.amg.apply(&mut work, &r_old, &mut z_old);
-            for (u, &o) in map.iter().enumerate() {
-                z[u] = if o != NOT_UNKNOWN {
-                    z_old[o as usize]
-                } else {
-                    r[u] * fallback[u]
-                };
+        Mapped {
+            amg: &self.amg,
+            map,
+            fallback,
+            work: self.amg.workspace(),
+        }
+    }
+}
+
+/// A kept hierarchy mapped onto a new system: S^T B S + E^T D^-1 E (see the module comment).
+pub struct Mapped<'a> {
+    amg: &'a Amg,
+    map: Vec<u32>,
+    fallback: Vec<f64>,
+    work: AmgWork,
+}
+
+impl TeamPreconditioner for Mapped<'_> {
+    fn apply(&self, m: &Member, r: &SharedVec<f64>, z: &SharedVec<f64>) {
+        let b = self.work.rhs();
+        m.rows(b.len()).for_each(|o| b.set(o, 0.0));
+        m.sync();
+        let own = m.rows(self.map.len());
+        for u in own.clone() {
+            let o = self.map[u];
+            if o != NOT_UNKNOWN {
+                b.set(o as usize, r.get(u) as f32);
             }
         }
+        m.sync();
+        self.amg.cycle(m, &self.work);
+        let x = self.work.solution();
+        for u in own {
+            let o = self.map[u];
+            z.set(
+                u,
+                if o != NOT_UNKNOWN {
+                    f64::from(x.get(o as usize))
+                } else {
+                    r.get(u) * self.fallback[u]
+                },
+            );
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mps::pressure::pcg::tests::poisson;
+
+    /// A two-member team (hybrid Gauss-Seidel, sums in another order) and one thread both
+    /// reach the exact solution of a 3600-unknown Poisson problem, in about as many iterations.
+    #[test]
+    fn a_team_solves_like_one_thread() {
+        let matrix = poisson(60);
+        let n = matrix.rows();
+        let exact: Vec<f64> = (0..n).map(|i| ((i * 37) % 101) as f64 / 101.0).collect();
+        let mut b = vec![0.0; n];
+        pcg::multiply(&matrix, &exact, &mut b);
+        let system = PressureSystem {
+            unknown_of: (0..n as u32).collect(),
+            particle_of: (0..n as u32).collect(),
+            matrix,
+            trapped: 0,
+        };
+        let kept = FrozenMultigrid::build(&system);
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(2)
+            .build()
+            .expect("test pool");
+        let mut results = Vec::new();
+        for threads in [1, 2] {
+            assert_eq!(team_size(n, threads), threads);
+            let mut x = vec![0.0; n];
+            let (report, _) = pool.install(|| {
+                FrozenMultigrid::solve(Some(&kept), &system, &b, &mut x, 1e-10, 200, threads)
+            });
+            assert!(report.converged, "{threads} threads: {report:?}");
+            let err = x
+                .iter()
+                .zip(&exact)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
+            assert!(err < 1e-7, "{threads} threads: error {err}");
+            results.push((report.iterations, x));
+        }
+        let (solo, team) = (results[0].0, results[1].0);
+        assert!(
+            team <= solo + 2,
+            "team {team} vs one thread {solo} iterations"
+        );
+        assert_ne!(results[0].1, results[1].1, "the team did not run as a team");
     }
 }
