@@ -404,5 +404,9 @@ fn gauss_seidel(
         let ax = a.row_dot(i, &view[..]);
         view[i] += (b.get(i) - ax) * inv_diag[i];
     }
+    if backward {
+        // Everyone has copied x before anyone overwrites its rows of it.
+        m.sync();
+    }
     own.for_each(|i| x.set(i, view[i]));
 }

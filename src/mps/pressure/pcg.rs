@@ -6,7 +6,8 @@
 //! sequential) and smoothed-aggregation multigrid (another 5-10x fewer). The solver keeps a
 //! multigrid hierarchy across sub-steps (`super::reuse`), which makes it the cheapest at every
 //! size we measured. The sparse matrix-vector product runs in parallel, row by row
-//! (deterministic).
+//! (deterministic); with the kept hierarchy the whole iteration does, on a team of the pool's
+//! workers ([`solve_team`]).
 
 use super::csr::{BLOCK, PARALLEL_MIN_NNZ, sparse_dot};
 use super::team::{self, Member, SharedVec};

@@ -33,7 +33,9 @@ pub const MAX_USES: u32 = 10;
 /// 9.6 iterations), every 4th 8.3 at 0.02 m (9.7 iterations).
 pub const BUILD_EVERY: u32 = 3;
 /// Fewest unknowns per member of a solve's team (`super::team`); smaller systems are solved
-/// on the calling thread.
+/// on the calling thread. Chosen, not tuned: a member's pass over 1500 rows takes about 10 us
+/// against a barrier of about 0.5 us (the calm-tank tests, 300-900 unknowns, stay on one
+/// thread; the 0.02 m dam break, 5-6k, runs on two).
 const TEAM_MIN_ROWS: usize = 1500;
 /// Rebuild once a solve needs more than GROWTH x the first solve's iterations + SLACK.
 const GROWTH: f64 = 1.5;
@@ -191,8 +193,9 @@ impl FrozenMultigrid {
 
     /// [`FrozenMultigrid::solve`] with a kept hierarchy; in its `BUILD_EVERY`-th solve also,
     /// on another worker, a fresh hierarchy built from this system for the next solves, which
-    /// is returned to keep. Below `csr::PARALLEL_MIN_NNZ` the solve runs on one core, so the
-    /// set-up costs no wall time beyond the solve's. Measured on the 1 s dam break at tolerance
+    /// is returned to keep. That solve runs on the calling thread alone, so the set-up costs
+    /// no wall time beyond the solve's; the others run on a team of every worker
+    /// (`super::team`) once the system has `TEAM_MIN_ROWS` unknowns per worker. Measured on the 1 s dam break at tolerance
     /// 3e-7 with a build during every solve (before `BUILD_EVERY`): at 0.02 m 9.3 iterations a
     /// sub-step, against 10.1 without it at the looser 1e-6 used before; at 0.01 m 10.4 against
     /// 12.0 and 154 s against 167 s. Deterministic: what is built depends only on the system,
