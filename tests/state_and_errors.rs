@@ -31,24 +31,44 @@ fn fingerprint(s: &Solver) -> Vec<u64> {
         .collect()
 }
 
-#[test]
-fn snapshot_and_bytes_rerun_bit_identically() {
-    let mut s = Solver::new(scene(), SolverSettings::default()).unwrap();
-    s.advance_to(1.0, &sway()).unwrap();
+/// Runs to `t1`, snapshots (a clone and bytes), runs to `t2`; both snapshots rerun to the same
+/// bits.
+fn rerun_bit_identically(scene: SceneConfig, t1: f64, t2: f64) -> Solver {
+    let mut s = Solver::new(scene.clone(), SolverSettings::default()).unwrap();
+    s.advance_to(t1, &sway()).unwrap();
     let snapshot = s.clone();
     let bytes = s.to_bytes();
-    s.advance_to(2.0, &sway()).unwrap();
+    s.advance_to(t2, &sway()).unwrap();
     let reference = fingerprint(&s);
 
     let mut again = snapshot.clone();
-    again.advance_to(2.0, &sway()).unwrap();
+    again.advance_to(t2, &sway()).unwrap();
     assert_eq!(fingerprint(&again), reference, "in-memory snapshot");
 
-    let mut fresh = Solver::new(scene(), SolverSettings::default()).unwrap();
+    let mut fresh = Solver::new(scene, SolverSettings::default()).unwrap();
     fresh.restore_bytes(&bytes).unwrap();
-    assert_eq!(fresh.time(), 1.0);
-    fresh.advance_to(2.0, &sway()).unwrap();
+    assert_eq!(fresh.time(), t1);
+    fresh.advance_to(t2, &sway()).unwrap();
     assert_eq!(fingerprint(&fresh), reference, "restored from bytes");
+    s
+}
+
+#[test]
+fn snapshot_and_bytes_rerun_bit_identically() {
+    rerun_bit_identically(scene(), 1.0, 2.0);
+}
+
+/// The same where the pressure solve runs on a team of threads (`pressure::team`: on a machine
+/// with two or more cores, from 3000 unknowns): members sweep their rows side by side, and a
+/// barrier in the wrong place shows up here as runs that differ in the last bits.
+#[test]
+fn a_run_solved_by_a_thread_team_reruns_bit_identically() {
+    let fine = SceneConfig {
+        spacing: 0.01,
+        ..scene()
+    };
+    let s = rerun_bit_identically(fine, 0.3, 0.6);
+    assert!(s.particles().n_active() > 3000, "too small for a team");
 }
 
 #[test]
