@@ -7,10 +7,14 @@ use mps_tank::mps::PressureScheme;
 use mps_tank::mps::kinematics::AtRest;
 
 /// Sensor tolerance per scheme: 3 % for the improved scheme as the issue asks. The standard
-/// baseline (no shifting) expands as its particles disorder at rest; its error is 3-6 % and
+/// baseline (no shifting) expands as its particles disorder at rest; its error is 3-7 % and
 /// moves by a per cent or more with the rounding of the pressure solve (IC(0) at 1e-6: 3.3 /
 /// 3.1 / 4.9 %, at 1e-8: 4.0 / 3.9 / 4.4 %; multigrid at 1e-6: 3.1 / 4.6 / 5.8 %, at 1e-8:
-/// 3.4 / 4.3 / 5.3 %), so it is held to 6.5 % (5 % until the multigrid became the default).
+/// 3.4 / 4.3 / 5.3 %). With the solve on a thread team (sums in another order) the top sensor
+/// came out at 7.0 %; six rounding-level variants (one or two threads, tolerance 2.8e-7 / 3e-7
+/// / 3.2e-7) gave 3.5-7.0 % there and 2.7-4.6 % at the lower two (the improved scheme
+/// 1.2-2.3 % throughout). So the baseline is held to 7.5 %: 5 % until the multigrid became
+/// the default, then 6.5 % until the team.
 fn check(scheme: PressureScheme, sensor_tolerance: f64) {
     let (h, l0) = (0.4, 0.01);
     let sensors = [0.05, 0.1, 0.2];
@@ -71,7 +75,7 @@ fn check(scheme: PressureScheme, sensor_tolerance: f64) {
 
 #[test]
 fn hydrostatic_standard() {
-    check(PressureScheme::Standard, 0.065);
+    check(PressureScheme::Standard, 0.075);
 }
 
 #[test]
