@@ -19,9 +19,12 @@ use std::cell::Cell;
 use std::ops::Range;
 use std::sync::atomic::{AtomicBool, AtomicU32, AtomicU64, AtomicUsize, Ordering};
 
-/// Spins before a waiting member starts yielding its core (a team that shares cores with other
-/// work, e.g. tests running side by side, must not starve the member it waits for).
-const SPINS_BEFORE_YIELD: u32 = 2000;
+/// Spins (about 10 us) before a waiting member starts yielding its core, so that a team that
+/// shares its cores with other work does not starve the member it waits for. Measured at
+/// 0.02 m on 2 cores (solve ms per sub-step): alone 3.5 with 200 or 2000; with 4 threads on the
+/// 2 cores 4.4 against 7.4; two instances side by side 5.0 against 8.0 (the solve on one thread
+/// took 4.7-5.1 there).
+const SPINS_BEFORE_YIELD: u32 = 200;
 
 /// A reusable barrier for the team's members; poisoned when a member panics, so the others
 /// panic too instead of waiting for ever.
