@@ -14,6 +14,7 @@ use super::team::{self, Member, SharedVec};
 use crate::mps::parallel;
 use rayon::prelude::*;
 use sprs::CsMat;
+use std::sync::Mutex;
 
 /// Which preconditioner the PCG uses.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -37,10 +38,6 @@ pub struct SolveReport {
     pub converged: bool,
 }
 
-/// Below this many unknowns the vector operations run on one thread: waking the pool for each of
-/// the ~6 operations of an iteration costs more than the arithmetic.
-const PARALLEL_MIN: usize = 30_000;
-
 /// y = A x, rows in parallel once the matrix is large enough to pay for the pool's wake-up.
 pub fn multiply(a: &CsMat<f64>, x: &[f64], y: &mut [f64]) {
     let (indptr, indices, data) = (a.indptr(), a.indices(), a.data());
@@ -57,30 +54,6 @@ pub fn multiply(a: &CsMat<f64>, x: &[f64], y: &mut [f64]) {
                 *yi = row(b * BLOCK + k);
             }
         });
-    }
-}
-
-/// y += a x.
-fn axpy(a: f64, x: &[f64], y: &mut [f64]) {
-    if y.len() < PARALLEL_MIN {
-        y.iter_mut().zip(x).for_each(|(y, x)| *y += a * x);
-    } else {
-        y.par_iter_mut()
-            .zip(x.par_iter())
-            .with_min_len(4096)
-            .for_each(|(y, x)| *y += a * x);
-    }
-}
-
-/// p = z + beta p.
-fn xpby(z: &[f64], beta: f64, p: &mut [f64]) {
-    if p.len() < PARALLEL_MIN {
-        p.iter_mut().zip(z).for_each(|(p, z)| *p = z + beta * *p);
-    } else {
-        p.par_iter_mut()
-            .zip(z.par_iter())
-            .with_min_len(4096)
-            .for_each(|(p, z)| *p = z + beta * *p);
     }
 }
 
@@ -234,73 +207,34 @@ pub fn solve(
 }
 
 /// Solves A x = b from the initial guess in `x` with the SPD preconditioner z = M^-1 r given
-/// as a function.
+/// as a function, on the calling thread ([`solve_team`] with a team of one).
 pub fn solve_with(
     a: &CsMat<f64>,
     b: &[f64],
     x: &mut [f64],
     tolerance: f64,
     max_iterations: usize,
-    mut precondition: impl FnMut(&[f64], &mut [f64]),
+    precondition: impl FnMut(&[f64], &mut [f64]) + Send,
 ) -> SolveReport {
-    let n = b.len();
-    let b_norm = parallel::dot(b, b).sqrt();
-    if b_norm == 0.0 {
-        x.iter_mut().for_each(|v| *v = 0.0);
-        return SolveReport {
-            iterations: 0,
-            relative_residual: 0.0,
-            converged: true,
-        };
-    }
-    let target = tolerance * b_norm;
-    let mut r = vec![0.0; n];
-    multiply(a, x, &mut r);
-    r.iter_mut().zip(b).for_each(|(r, b)| *r = b - *r);
-    let mut r_norm = parallel::dot(&r, &r).sqrt();
-    if r_norm <= target {
-        return SolveReport {
-            iterations: 0,
-            relative_residual: r_norm / b_norm,
-            converged: true,
-        };
-    }
-    let mut z = vec![0.0; n];
-    precondition(&r, &mut z);
-    let mut p = z.clone();
-    let mut q = vec![0.0; n];
-    let mut rz = parallel::dot(&r, &z);
-    for it in 1..=max_iterations {
-        multiply(a, &p, &mut q);
-        let pq = parallel::dot(&p, &q);
-        if pq.is_nan() || pq <= 0.0 || !pq.is_finite() {
-            return SolveReport {
-                iterations: it,
-                relative_residual: r_norm / b_norm,
-                converged: false,
-            };
-        }
-        let step = rz / pq;
-        axpy(step, &p, x);
-        axpy(-step, &q, &mut r);
-        r_norm = parallel::dot(&r, &r).sqrt();
-        if r_norm <= target {
-            return SolveReport {
-                iterations: it,
-                relative_residual: r_norm / b_norm,
-                converged: true,
-            };
-        }
-        precondition(&r, &mut z);
-        let rz_new = parallel::dot(&r, &z);
-        let beta = rz_new / rz;
-        rz = rz_new;
-        xpby(&z, beta, &mut p);
-    }
-    SolveReport {
-        iterations: max_iterations,
-        relative_residual: r_norm / b_norm,
-        converged: false,
+    let serial = Serial {
+        precondition: Mutex::new(precondition),
+    };
+    solve_team(1, a, b, x, tolerance, max_iterations, &serial)
+}
+
+/// A preconditioner on plain slices, for a team of one.
+struct Serial<F> {
+    precondition: Mutex<F>,
+}
+
+impl<F: FnMut(&[f64], &mut [f64]) + Send> TeamPreconditioner for Serial<F> {
+    fn apply(&self, _: &Member, r: &SharedVec<f64>, z: &SharedVec<f64>) {
+        let mut r_plain = vec![0.0; r.len()];
+        r.copy_to(&mut r_plain);
+        let mut z_plain = vec![0.0; z.len()];
+        let mut f = self.precondition.lock().unwrap_or_else(|e| e.into_inner());
+        f(&r_plain, &mut z_plain);
+        z_plain.iter().enumerate().for_each(|(i, v)| z.set(i, *v));
     }
 }
 
@@ -311,9 +245,8 @@ pub trait TeamPreconditioner: Sync {
     fn apply(&self, m: &Member, r: &SharedVec<f64>, z: &SharedVec<f64>);
 }
 
-/// [`solve_with`] by a team of `size` threads, each member on its rows of every vector, which
-/// is the same algorithm with the same arithmetic: a team of one gives the bits of
-/// `solve_with`, a larger one its sums in another order.
+/// The PCG by a team of `size` threads (`super::team`), each member on its rows of every
+/// vector; a team of one is the serial algorithm, a larger one adds its sums in another order.
 pub fn solve_team(
     size: usize,
     a: &CsMat<f64>,
