@@ -315,7 +315,7 @@ impl Amg {
         for l in 0..depth {
             let lv = &self.levels[l];
             let (x, b, res) = (&w.x[l], &w.b[l], &w.res[l]);
-            lv.a.own(m).for_each(|i| x.set(i, 0.0));
+            // From zero: the sweep starts from a zeroed copy and writes every row it owns.
             gauss_seidel(m, &lv.a, &lv.inv_diag, b, x, false, &mut view);
             m.sync();
             lv.a.residual(m, b, x, res);
@@ -375,8 +375,10 @@ impl Amg {
 /// In a team it is the hybrid ("processor-block") Gauss-Seidel of parallel AMG codes: inside
 /// its rows a member sees its own new values, in the other members' rows their values from
 /// before the sweep. The backward hybrid sweep is still the adjoint of the forward one, so the
-/// V-cycle stays symmetric. A member sweeps a private copy of x (`view`), so the inner loop
-/// reads plain memory; alone it sweeps x itself.
+/// V-cycle stays symmetric. A member sweeps a private copy of x (`view`: zeros forward, x
+/// backward) and then writes its rows of x, so the inner loop reads plain memory, not the
+/// shared atomics (measured at 0.02 m: a PCG iteration on two threads 330-370 us with the
+/// copy, 460-510 us reading x in place with a branch per entry).
 fn gauss_seidel(
     m: &Member,
     a: &Matrix32,
@@ -387,22 +389,20 @@ fn gauss_seidel(
     view: &mut Vec<f32>,
 ) {
     let own = a.own(m);
-    let order = |r: std::ops::Range<usize>| -> Box<dyn Iterator<Item = usize>> {
-        if backward {
-            Box::new(r.rev())
-        } else {
-            Box::new(r)
-        }
-    };
     view.clear();
     if backward {
         view.extend((0..a.rows).map(|i| x.get(i)));
     } else {
         view.resize(a.rows, 0.0);
     }
-    for i in order(own.clone()) {
+    let mut sweep = |i: usize| {
         let ax = a.row_dot(i, &view[..]);
         view[i] += (b.get(i) - ax) * inv_diag[i];
+    };
+    if backward {
+        own.clone().rev().for_each(&mut sweep);
+    } else {
+        own.clone().for_each(&mut sweep);
     }
     if backward {
         // Everyone has copied x before anyone overwrites its rows of it.

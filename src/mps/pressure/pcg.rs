@@ -9,10 +9,9 @@
 //! (deterministic); with the kept hierarchy the whole iteration does, on a team of the pool's
 //! workers ([`solve_team`]).
 
-use super::csr::{BLOCK, PARALLEL_MIN_NNZ, sparse_dot};
-use super::team::{self, Member, SharedVec};
+use super::csr::sparse_dot;
+use super::team::{self, Gather, Member, SharedVec};
 use crate::mps::parallel;
-use rayon::prelude::*;
 use sprs::CsMat;
 use std::sync::Mutex;
 
@@ -38,23 +37,36 @@ pub struct SolveReport {
     pub converged: bool,
 }
 
-/// y = A x, rows in parallel once the matrix is large enough to pay for the pool's wake-up.
-pub fn multiply(a: &CsMat<f64>, x: &[f64], y: &mut [f64]) {
-    let (indptr, indices, data) = (a.indptr(), a.indices(), a.data());
-    let indptr = indptr.raw_storage();
-    let row = |i: usize| {
-        let (s, e) = (indptr[i], indptr[i + 1]);
-        sparse_dot(&indices[s..e], &data[s..e], x)
-    };
-    if data.len() < PARALLEL_MIN_NNZ {
-        y.iter_mut().enumerate().for_each(|(i, yi)| *yi = row(i));
-    } else {
-        y.par_chunks_mut(BLOCK).enumerate().for_each(|(b, ys)| {
-            for (k, yi) in ys.iter_mut().enumerate() {
-                *yi = row(b * BLOCK + k);
-            }
-        });
+/// The raw CSR arrays of a matrix, for its row products.
+struct Rows<'a> {
+    ptr: &'a [usize],
+    col: &'a [usize],
+    val: &'a [f64],
+}
+
+impl<'a> Rows<'a> {
+    fn of(a: &'a CsMat<f64>) -> Self {
+        Self {
+            ptr: a.indptr().into_raw_storage(),
+            col: a.indices(),
+            val: a.data(),
+        }
     }
+
+    /// Row i times x, in the fixed order of `sparse_dot`.
+    #[inline]
+    fn dot<X: Gather<f64> + ?Sized>(&self, i: usize, x: &X) -> f64 {
+        let (s, e) = (self.ptr[i], self.ptr[i + 1]);
+        sparse_dot(&self.col[s..e], &self.val[s..e], x)
+    }
+}
+
+/// y = A x on the calling thread (the solves' own products run on their team).
+pub fn multiply(a: &CsMat<f64>, x: &[f64], y: &mut [f64]) {
+    let rows = Rows::of(a);
+    y.iter_mut()
+        .enumerate()
+        .for_each(|(i, yi)| *yi = rows.dot(i, x));
 }
 
 /// IC(0) factor L (lower triangle, same pattern as A's lower triangle), stored by rows with the
@@ -257,17 +269,12 @@ pub fn solve_team(
     precondition: &impl TeamPreconditioner,
 ) -> SolveReport {
     let n = b.len();
-    let (indptr, indices, data) = (a.indptr(), a.indices(), a.data());
-    let indptr = indptr.raw_storage();
-    let row_dot = |i: usize, v: &SharedVec<f64>| {
-        let (s, e) = (indptr[i], indptr[i + 1]);
-        sparse_dot(&indices[s..e], &data[s..e], v)
-    };
+    let rows = Rows::of(a);
     let xs = SharedVec::from_slice(x);
     let [r, z, p, q] = [(); 4].map(|_| SharedVec::<f64>::zeros(n));
     let report = team::run(size, |m| {
         let own = m.rows(n);
-        let own_entries = m.rows_by_entries(indptr);
+        let own_entries = m.rows_by_entries(rows.ptr);
         let dot = |u: &SharedVec<f64>, v: &SharedVec<f64>| {
             m.sum(parallel::sum_rows(own.clone(), |i| u.get(i) * v.get(i)))
         };
@@ -289,7 +296,7 @@ pub fn solve_team(
         }
         let target = tolerance * b_norm;
         for i in own_entries.clone() {
-            r.set(i, b[i] - row_dot(i, &xs));
+            r.set(i, b[i] - rows.dot(i, &xs));
         }
         m.sync(); // r complete before members read it by other rows
         let mut r_norm = dot(&r, &r).sqrt();
@@ -302,7 +309,7 @@ pub fn solve_team(
         for it in 1..=max_iterations {
             m.sync(); // p complete
             for i in own_entries.clone() {
-                q.set(i, row_dot(i, &p));
+                q.set(i, rows.dot(i, &p));
             }
             m.sync(); // q complete
             let pq = dot(&p, &q);
