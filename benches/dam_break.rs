@@ -9,9 +9,21 @@
 //! the PCG tolerance (default the solver's), MPS_BENCH_THREADS the solver's threads (default one
 //! per core). A run that fails (the solver's typed error) prints FAILED
 //! with the error instead of its timing.
+//!
+//! The last table is the floor of the pressure solve: on the final state's PPE, the medians of
+//! one matrix-vector product, one V-cycle and one hierarchy build on one thread, combined as
+//! the run's mean PCG iterations x (product + cycle) + build / BUILD_EVERY per sub-step and
+//! divided by the thread count. That is what the solve would cost with perfect scaling and
+//! nothing else (no dot products, vector updates, barriers or thread wake-ups), so it bounds
+//! from below what any tuning of this solve can reach at this sub-step and iteration count.
 
 use mps_tank::mps::kinematics::AtRest;
-use mps_tank::mps::pressure::pcg::Preconditioner;
+use mps_tank::mps::neighbours::{self, Pairs};
+use mps_tank::mps::operators::Operators;
+use mps_tank::mps::pressure::amg::Amg;
+use mps_tank::mps::pressure::pcg::{self, Preconditioner};
+use mps_tank::mps::pressure::{self, reuse};
+use mps_tank::mps::scheme;
 use mps_tank::mps::{
     PressureScheme, SceneConfig, SchemeOptions, Solver, SolverSettings, StepProfile, Vec2,
 };
@@ -130,7 +142,8 @@ fn main() {
                 1e6 * wall / (substeps.max(1) * n) as f64,
                 contacts
             );
-            profiles.push((scheme, l0, substeps, profile));
+            let floor = SolveFloor::measure(&s, iterations as f64 / substeps.max(1) as f64);
+            profiles.push((scheme, l0, substeps, profile, floor));
         }
     }
     // Where the time of a sub-step goes (ms per sub-step; the phases of StepProfile).
@@ -149,7 +162,8 @@ fn main() {
         "correction",
         "sum"
     );
-    for (scheme, l0, substeps, p) in profiles {
+    for (scheme, l0, substeps, p, _) in &profiles {
+        let (scheme, l0, substeps) = (*scheme, *l0, *substeps);
         let ms = |x: f64| 1e3 * x / substeps.max(1) as f64;
         println!(
             "{:<9} {:>7} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>10.2} {:>8.2}",
@@ -164,4 +178,106 @@ fn main() {
             ms(p.total())
         );
     }
+    let threads = rayon::current_num_threads();
+    println!(
+        "{:<11} {:>5} {:>8} {:>8} {:>10} {:>9} {:>12} {:>12} {:>14}",
+        "solve floor",
+        "l0 [m]",
+        "unknowns",
+        "A x [us]",
+        "V-cycle [us]",
+        "build [ms]",
+        "floor ms/st",
+        "solve ms/st",
+        "floor s/sim s"
+    );
+    for (scheme, l0, substeps, p, f) in &profiles {
+        let per_step = f.per_substep_ms(threads);
+        println!(
+            "{:<11} {:>5} {:>8} {:>8.0} {:>10.0} {:>9.2} {:>12.2} {:>12.2} {:>14.2}",
+            label(*scheme),
+            l0,
+            f.unknowns,
+            f.product_us,
+            f.cycle_us,
+            f.build_ms,
+            per_step,
+            1e3 * p.solve / (*substeps).max(1) as f64,
+            per_step * 1e-3 * *substeps as f64 / seconds
+        );
+    }
+}
+
+/// Single-thread costs of the pieces of one PPE solve on a solver's current state.
+struct SolveFloor {
+    unknowns: usize,
+    product_us: f64,
+    cycle_us: f64,
+    build_ms: f64,
+    iterations: f64,
+}
+
+impl SolveFloor {
+    /// Assembles the PPE of `solver`'s current state as a sub-step would (same neighbours, surface
+    /// test and compressibility term at the next stable dt) and times its pieces.
+    fn measure(solver: &Solver, iterations: f64) -> Self {
+        let p = solver.particles();
+        let (n_active, lattice) = (p.n_active(), *solver.lattice());
+        let l0 = solver.scene().spacing;
+        let list = neighbours::build(&p.position, n_active, lattice.re + 0.5 * l0);
+        let pairs = Pairs::build(&p.position, &list, lattice.re);
+        let ops = Operators {
+            pairs: &pairs,
+            lattice,
+            n_pressure: n_active,
+        };
+        let n0 = lattice.n0;
+        let surface: Vec<bool> = (0..n_active)
+            .map(|i| {
+                let ni = ops.number_density(i);
+                ni < scheme::surface::BETA_SURE * n0
+                    || (ni < scheme::surface::BETA * n0
+                        && ops.neighbour_centroid(i).norm() > scheme::surface::CENTROID_OFFSET * l0)
+            })
+            .collect();
+        let dt = solver.stable_dt();
+        let compressibility = solver.settings().scheme.compressibility / (dt * dt);
+        let system = pressure::assemble(&ops, &surface, solver.scene().density, compressibility);
+        let n = system.particle_of.len();
+        let x: Vec<f64> = (0..n).map(|i| 1.0 + (i % 7) as f64).collect();
+        let mut y = vec![0.0; n];
+        let product_us = median_us(101, || pcg::multiply(&system.matrix, &x, &mut y));
+        let amg = Amg::new(&system.matrix);
+        let work = amg.workspace();
+        let cycle_us = median_us(101, || amg.apply(&work, &x, &mut y));
+        let build_ms = 1e-3
+            * median_us(11, || {
+                std::hint::black_box(Amg::new(&system.matrix));
+            });
+        Self {
+            unknowns: n,
+            product_us,
+            cycle_us,
+            build_ms,
+            iterations,
+        }
+    }
+
+    /// The solve's floor per sub-step on `threads` threads [ms].
+    fn per_substep_ms(&self, threads: usize) -> f64 {
+        let solve_ms = self.iterations * (self.product_us + self.cycle_us) * 1e-3;
+        (solve_ms + self.build_ms / f64::from(reuse::BUILD_EVERY)) / threads as f64
+    }
+}
+
+fn median_us(reps: usize, mut f: impl FnMut()) -> f64 {
+    let mut t: Vec<f64> = (0..reps)
+        .map(|_| {
+            let start = Instant::now();
+            f();
+            start.elapsed().as_secs_f64() * 1e6
+        })
+        .collect();
+    t.sort_by(|a, b| a.total_cmp(b));
+    t[reps / 2]
 }
