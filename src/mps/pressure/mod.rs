@@ -14,7 +14,6 @@ pub mod team;
 use super::operators::Operators;
 use rayon::prelude::*;
 use sprs::CsMat;
-use std::collections::VecDeque;
 
 /// Marker for "not an unknown".
 pub const NOT_UNKNOWN: u32 = u32::MAX;
@@ -96,20 +95,30 @@ pub fn assemble(
             (lens, cols, vals, grounded)
         })
         .collect();
+    // Concatenated in parallel: each chunk copies its rows into its own slice of the arrays.
     let mut indptr = Vec::with_capacity(n + 1);
     indptr.push(0usize);
-    let nnz: usize = rows.iter().map(|r| r.1.len()).sum();
-    let mut indices = Vec::with_capacity(nnz);
-    let mut data = Vec::with_capacity(nnz);
-    let mut grounded = Vec::with_capacity(n);
-    for (lens, cols, vals, g) in rows {
-        for l in lens {
-            indptr.push(indptr.last().copied().unwrap_or(0) + l as usize);
-        }
-        indices.extend(cols.iter().map(|&c| c as usize));
-        data.extend(vals);
-        grounded.extend(g);
+    for l in rows.iter().flat_map(|r| &r.0) {
+        indptr.push(indptr.last().copied().unwrap_or(0) + *l as usize);
     }
+    let nnz = indptr.last().copied().unwrap_or(0);
+    let mut indices = vec![0usize; nnz];
+    let mut data = vec![0.0; nnz];
+    let (mut index_rest, mut data_rest) = (&mut indices[..], &mut data[..]);
+    let mut pieces = Vec::with_capacity(rows.len());
+    for r in &rows {
+        let (ia, ib) = std::mem::take(&mut index_rest).split_at_mut(r.1.len());
+        let (da, db) = std::mem::take(&mut data_rest).split_at_mut(r.1.len());
+        (index_rest, data_rest) = (ib, db);
+        pieces.push((r, ia, da));
+    }
+    pieces
+        .into_par_iter()
+        .for_each(|((_, cols, vals, _), ia, da)| {
+            ia.iter_mut().zip(cols).for_each(|(i, &c)| *i = c as usize);
+            da.copy_from_slice(vals);
+        });
+    let grounded: Vec<bool> = rows.iter().flat_map(|r| r.3.iter().copied()).collect();
 
     let trapped = regularise_trapped_clusters(&indptr, &indices, &mut data, &grounded);
     let matrix = CsMat::new((n, n), indptr, indices, data);
@@ -131,12 +140,13 @@ fn regularise_trapped_clusters(
 ) -> usize {
     let n = grounded.len();
     let mut reached = grounded.to_vec();
-    let mut queue: VecDeque<usize> = (0..n).filter(|&u| grounded[u]).collect();
-    while let Some(u) = queue.pop_front() {
+    // Depth first from a stack: which unknowns are reached does not depend on the order.
+    let mut stack: Vec<usize> = (0..n).filter(|&u| grounded[u]).collect();
+    while let Some(u) = stack.pop() {
         for &v in &indices[indptr[u]..indptr[u + 1]] {
             if !reached[v] {
                 reached[v] = true;
-                queue.push_back(v);
+                stack.push(v);
             }
         }
     }
@@ -152,4 +162,78 @@ fn regularise_trapped_clusters(
         }
     }
     trapped
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A path graph's matrix in CSR (usize indices): tridiagonal blocks, one per cluster, with
+    /// diagonal 2 and off-diagonal -1.
+    fn blocks(sizes: &[usize]) -> (Vec<usize>, Vec<usize>, Vec<f64>) {
+        let (mut indptr, mut indices, mut data) = (vec![0], Vec::new(), Vec::new());
+        let mut first = 0;
+        for &size in sizes {
+            for u in first..first + size {
+                for v in u.saturating_sub(1).max(first)..(u + 2).min(first + size) {
+                    indices.push(v);
+                    data.push(if u == v { 2.0 } else { -1.0 });
+                }
+                indptr.push(indices.len());
+            }
+            first += size;
+        }
+        (indptr, indices, data)
+    }
+
+    fn diagonal(indptr: &[usize], indices: &[usize], data: &[f64]) -> Vec<f64> {
+        (0..indptr.len() - 1)
+            .map(|u| {
+                (indptr[u]..indptr[u + 1])
+                    .find(|&k| indices[k] == u)
+                    .map_or(0.0, |k| data[k])
+            })
+            .collect()
+    }
+
+    #[test]
+    fn only_clusters_without_a_surface_neighbour_are_regularised() {
+        // Three clusters of 4, 3 and 5 unknowns. The first touches the surface at its far end
+        // (reached through the chain), the third in its middle, the second nowhere.
+        let (indptr, indices, mut data) = blocks(&[4, 3, 5]);
+        let mut grounded = vec![false; 12];
+        grounded[3] = true;
+        grounded[9] = true;
+        let trapped = regularise_trapped_clusters(&indptr, &indices, &mut data, &grounded);
+        assert_eq!(trapped, 3);
+        let d = diagonal(&indptr, &indices, &data);
+        for (u, d) in d.iter().enumerate() {
+            let want = if (4..7).contains(&u) {
+                2.0 * (1.0 + TRAPPED_REGULARISATION)
+            } else {
+                2.0
+            };
+            assert_eq!(*d, want, "unknown {u}");
+        }
+        // Off-diagonal entries are left alone.
+        for u in 0..12 {
+            for k in indptr[u]..indptr[u + 1] {
+                if indices[k] != u {
+                    assert_eq!(data[k], -1.0, "entry ({u}, {})", indices[k]);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn one_surface_neighbour_grounds_its_whole_cluster() {
+        // A chain of 50 touching the surface only at one end: the fill reaches the other end.
+        let (indptr, indices, mut data) = blocks(&[50]);
+        let before = data.clone();
+        let mut grounded = vec![false; 50];
+        grounded[0] = true;
+        let trapped = regularise_trapped_clusters(&indptr, &indices, &mut data, &grounded);
+        assert_eq!(trapped, 0);
+        assert_eq!(data, before);
+    }
 }
