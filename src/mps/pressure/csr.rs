@@ -1,6 +1,6 @@
-//! A compact CSR matrix (u32 columns) with the three kernels the multigrid set-up and cycle need:
-//! matrix-vector product, transpose and sparse product (Gustavson 1978, one dense marker per
-//! task). The generic `sprs` products allocate per row and cost as much as a whole PCG solve on
+//! A compact CSR matrix (u32 columns) with the two kernels the multigrid set-up needs: transpose
+//! and sparse product (Gustavson 1978, one dense marker per task), and the row product both the
+//! cycle and the PCG use (`sparse_dot`). The generic `sprs` products allocate per row and cost as much as a whole PCG solve on
 //! the PPE; these run row blocks in parallel, each block in a fixed order, so results are
 //! deterministic whatever the thread count.
 
@@ -101,41 +101,6 @@ impl Csr {
                     .map_or(1.0, |k| v[k])
             })
             .collect()
-    }
-
-    #[inline]
-    fn row_dot(&self, i: usize, x: &[f64]) -> f64 {
-        let (c, v) = self.row(i);
-        c.iter().zip(v).map(|(&j, a)| a * x[j as usize]).sum()
-    }
-
-    /// y = A x.
-    pub fn mul_vec(&self, x: &[f64], y: &mut [f64]) {
-        if self.nnz() < PARALLEL_MIN_NNZ {
-            y.iter_mut()
-                .enumerate()
-                .for_each(|(i, yi)| *yi = self.row_dot(i, x));
-        } else {
-            y.par_chunks_mut(BLOCK).enumerate().for_each(|(b, ys)| {
-                for (k, yi) in ys.iter_mut().enumerate() {
-                    *yi = self.row_dot(b * BLOCK + k, x);
-                }
-            });
-        }
-    }
-
-    /// y = b - A x.
-    pub fn residual(&self, b: &[f64], x: &[f64], y: &mut [f64]) {
-        let one = |i: usize| b[i] - self.row_dot(i, x);
-        if self.nnz() < PARALLEL_MIN_NNZ {
-            y.iter_mut().enumerate().for_each(|(i, yi)| *yi = one(i));
-        } else {
-            y.par_chunks_mut(BLOCK).enumerate().for_each(|(blk, ys)| {
-                for (k, yi) in ys.iter_mut().enumerate() {
-                    *yi = one(blk * BLOCK + k);
-                }
-            });
-        }
     }
 
     /// A^T, rows in ascending column order.
@@ -260,8 +225,9 @@ mod tests {
     }
 
     #[test]
-    fn product_transpose_and_mat_vec_match_dense_arithmetic() {
-        // Big enough for the parallel paths and several blocks.
+    fn product_and_transpose_match_dense_arithmetic() {
+        // Several row blocks (on the serial path: below PARALLEL_MIN_NNZ; the parallel one maps
+        // the same block function over the blocks).
         let a = Csr::from_sprs(&random_sparse(1500, 900, 1));
         let b = Csr::from_sprs(&random_sparse(900, 700, 2));
         let (da, db) = (dense(&a), dense(&b));
@@ -281,16 +247,6 @@ mod tests {
             for j in 0..900 {
                 assert_eq!(t[j][i], da[i][j]);
             }
-        }
-        let x: Vec<f64> = (0..900).map(|k| (k % 13) as f64 - 6.0).collect();
-        let mut y = vec![0.0; 1500];
-        a.mul_vec(&x, &mut y);
-        let mut r = vec![0.0; 1500];
-        a.residual(&y, &x, &mut r);
-        for i in 0..1500 {
-            let want: f64 = (0..900).map(|k| da[i][k] * x[k]).sum();
-            assert!((y[i] - want).abs() < 1e-9);
-            assert!(r[i].abs() < 1e-9);
         }
     }
 }
