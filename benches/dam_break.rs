@@ -142,7 +142,12 @@ fn main() {
                 1e6 * wall / (substeps.max(1) * n) as f64,
                 contacts
             );
-            let floor = SolveFloor::measure(&s, iterations as f64 / substeps.max(1) as f64);
+            let threads = match s.settings().threads {
+                0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
+                t => t,
+            };
+            let floor =
+                SolveFloor::measure(&s, iterations as f64 / substeps.max(1) as f64, threads);
             profiles.push((scheme, l0, substeps, profile, floor));
         }
     }
@@ -178,7 +183,6 @@ fn main() {
             ms(p.total())
         );
     }
-    let threads = rayon::current_num_threads();
     println!(
         "{:<11} {:>5} {:>8} {:>8} {:>10} {:>9} {:>12} {:>12} {:>14}",
         "solve floor",
@@ -192,7 +196,7 @@ fn main() {
         "floor s/sim s"
     );
     for (scheme, l0, substeps, p, f) in &profiles {
-        let per_step = f.per_substep_ms(threads);
+        let per_step = f.per_substep_ms();
         println!(
             "{:<11} {:>5} {:>8} {:>8.0} {:>10.0} {:>9.2} {:>12.2} {:>12.2} {:>14.2}",
             label(*scheme),
@@ -215,12 +219,23 @@ struct SolveFloor {
     cycle_us: f64,
     build_ms: f64,
     iterations: f64,
+    /// The solver's threads, over which the floor is spread.
+    threads: usize,
 }
 
 impl SolveFloor {
     /// Assembles the PPE of `solver`'s current state as a sub-step would (same neighbours, surface
-    /// test and compressibility term at the next stable dt) and times its pieces.
-    fn measure(solver: &Solver, iterations: f64) -> Self {
+    /// test and compressibility term at the next stable dt) and times its pieces on a pool of one
+    /// thread (the hierarchy build's sparse products would otherwise fork above 150k entries).
+    fn measure(solver: &Solver, iterations: f64, threads: usize) -> Self {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build()
+            .expect("one-thread pool")
+            .install(|| Self::measure_here(solver, iterations, threads))
+    }
+
+    fn measure_here(solver: &Solver, iterations: f64, threads: usize) -> Self {
         let p = solver.particles();
         let (n_active, lattice) = (p.n_active(), *solver.lattice());
         let l0 = solver.scene().spacing;
@@ -260,13 +275,14 @@ impl SolveFloor {
             cycle_us,
             build_ms,
             iterations,
+            threads,
         }
     }
 
-    /// The solve's floor per sub-step on `threads` threads [ms].
-    fn per_substep_ms(&self, threads: usize) -> f64 {
+    /// The solve's floor per sub-step on the solver's threads [ms].
+    fn per_substep_ms(&self) -> f64 {
         let solve_ms = self.iterations * (self.product_us + self.cycle_us) * 1e-3;
-        (solve_ms + self.build_ms / f64::from(reuse::BUILD_EVERY)) / threads as f64
+        (solve_ms + self.build_ms / f64::from(reuse::BUILD_EVERY)) / self.threads as f64
     }
 }
 
