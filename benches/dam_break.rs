@@ -23,13 +23,13 @@ use mps_tank::mps::operators::Operators;
 use mps_tank::mps::pressure::amg::Amg;
 use mps_tank::mps::pressure::pcg::{self, Preconditioner};
 use mps_tank::mps::pressure::{self, reuse};
-use mps_tank::mps::scheme;
 use mps_tank::mps::{
     PressureScheme, SceneConfig, SchemeOptions, Solver, SolverSettings, StepProfile, Vec2,
 };
 use std::time::Instant;
 
 mod common;
+use common::median_ms;
 
 /// The scheme's name as the rows print it.
 fn label(scheme: PressureScheme) -> String {
@@ -142,12 +142,7 @@ fn main() {
                 1e6 * wall / (substeps.max(1) * n) as f64,
                 contacts
             );
-            let threads = match s.settings().threads {
-                0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
-                t => t,
-            };
-            let floor =
-                SolveFloor::measure(&s, iterations as f64 / substeps.max(1) as f64, threads);
+            let floor = SolveFloor::measure(&s, iterations as f64 / substeps.max(1) as f64);
             profiles.push((scheme, l0, substeps, profile, floor));
         }
     }
@@ -227,15 +222,15 @@ impl SolveFloor {
     /// Assembles the PPE of `solver`'s current state as a sub-step would (same neighbours, surface
     /// test and compressibility term at the next stable dt) and times its pieces on a pool of one
     /// thread (the hierarchy build's sparse products would otherwise fork above 150k entries).
-    fn measure(solver: &Solver, iterations: f64, threads: usize) -> Self {
+    fn measure(solver: &Solver, iterations: f64) -> Self {
         rayon::ThreadPoolBuilder::new()
             .num_threads(1)
             .build()
             .expect("one-thread pool")
-            .install(|| Self::measure_here(solver, iterations, threads))
+            .install(|| Self::measure_here(solver, iterations))
     }
 
-    fn measure_here(solver: &Solver, iterations: f64, threads: usize) -> Self {
+    fn measure_here(solver: &Solver, iterations: f64) -> Self {
         let p = solver.particles();
         let (n_active, lattice) = (p.n_active(), *solver.lattice());
         let l0 = solver.scene().spacing;
@@ -246,14 +241,8 @@ impl SolveFloor {
             lattice,
             n_pressure: n_active,
         };
-        let n0 = lattice.n0;
         let surface: Vec<bool> = (0..n_active)
-            .map(|i| {
-                let ni = ops.number_density(i);
-                ni < scheme::surface::BETA_SURE * n0
-                    || (ni < scheme::surface::BETA * n0
-                        && ops.neighbour_centroid(i).norm() > scheme::surface::CENTROID_OFFSET * l0)
-            })
+            .map(|i| ops.is_surface(i, ops.number_density(i), l0))
             .collect();
         let dt = solver.stable_dt();
         let compressibility = solver.settings().scheme.compressibility / (dt * dt);
@@ -261,21 +250,20 @@ impl SolveFloor {
         let n = system.particle_of.len();
         let x: Vec<f64> = (0..n).map(|i| 1.0 + (i % 7) as f64).collect();
         let mut y = vec![0.0; n];
-        let product_us = median_us(101, || pcg::multiply(&system.matrix, &x, &mut y));
+        let product_us = 1e3 * median_ms(101, || pcg::multiply(&system.matrix, &x, &mut y));
         let amg = Amg::new(&system.matrix);
         let work = amg.workspace();
-        let cycle_us = median_us(101, || amg.apply(&work, &x, &mut y));
-        let build_ms = 1e-3
-            * median_us(11, || {
-                std::hint::black_box(Amg::new(&system.matrix));
-            });
+        let cycle_us = 1e3 * median_ms(101, || amg.apply(&work, &x, &mut y));
+        let build_ms = median_ms(11, || {
+            std::hint::black_box(Amg::new(&system.matrix));
+        });
         Self {
             unknowns: n,
             product_us,
             cycle_us,
             build_ms,
             iterations,
-            threads,
+            threads: solver.worker_threads(),
         }
     }
 
@@ -284,16 +272,4 @@ impl SolveFloor {
         let solve_ms = self.iterations * (self.product_us + self.cycle_us) * 1e-3;
         (solve_ms + self.build_ms / f64::from(reuse::BUILD_EVERY)) / self.threads as f64
     }
-}
-
-fn median_us(reps: usize, mut f: impl FnMut()) -> f64 {
-    let mut t: Vec<f64> = (0..reps)
-        .map(|_| {
-            let start = Instant::now();
-            f();
-            start.elapsed().as_secs_f64() * 1e6
-        })
-        .collect();
-    t.sort_by(|a, b| a.total_cmp(b));
-    t[reps / 2]
 }

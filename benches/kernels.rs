@@ -12,21 +12,9 @@ use mps_tank::mps::neighbours::Pairs;
 use mps_tank::mps::operators::Operators;
 use mps_tank::mps::pressure::{self, pcg};
 use mps_tank::mps::{Solver, SolverSettings};
-use std::time::Instant;
 
 mod common;
-
-fn median_ms(reps: usize, mut f: impl FnMut()) -> f64 {
-    let mut t: Vec<f64> = (0..reps)
-        .map(|_| {
-            let s = Instant::now();
-            f();
-            s.elapsed().as_secs_f64() * 1e3
-        })
-        .collect();
-    t.sort_by(|a, b| a.total_cmp(b));
-    t[reps / 2]
-}
+use common::median_ms;
 
 fn main() {
     // Like the solver, run from a pool worker: a parallel loop started from outside the pool

@@ -2,6 +2,7 @@
 //! a 4 m wide tank, with no sensors or gauges.
 
 use mps_tank::mps::{SceneConfig, Vec2};
+use std::time::Instant;
 
 pub fn peers_dam_break(l0: f64) -> SceneConfig {
     SceneConfig {
@@ -16,4 +17,17 @@ pub fn peers_dam_break(l0: f64) -> SceneConfig {
         gauges: vec![],
         ..Default::default()
     }
+}
+
+/// Median wall time of `reps` calls of `f` [ms].
+pub fn median_ms(reps: usize, mut f: impl FnMut()) -> f64 {
+    let mut t: Vec<f64> = (0..reps)
+        .map(|_| {
+            let start = Instant::now();
+            f();
+            start.elapsed().as_secs_f64() * 1e3
+        })
+        .collect();
+    t.sort_by(|a, b| a.total_cmp(b));
+    t[reps / 2]
 }

@@ -7,6 +7,7 @@
 
 use super::kernel::{LatticeConstants, weight};
 use super::neighbours::{NeighbourList, Pairs};
+use super::scheme::surface;
 use super::{DIM, Vec2};
 use nalgebra::Matrix2;
 
@@ -42,6 +43,20 @@ impl Operators<'_> {
             sum += r_ij * w;
         }
         if sw > 0.0 { sum / sw } else { Vec2::zeros() }
+    }
+
+    /// Free-surface test of particle i with number density `ni` (see `scheme::surface`): the
+    /// density test of Koshizuka & Oka (1996), confirmed by the neighbour-centroid test of
+    /// Khayyer, Gotoh & Shao (2009) where the density is only slightly low.
+    pub fn is_surface(&self, i: usize, ni: f64, l0: f64) -> bool {
+        let n0 = self.lattice.n0;
+        if ni < surface::BETA_SURE * n0 {
+            return true;
+        }
+        if ni >= surface::BETA * n0 {
+            return false;
+        }
+        self.neighbour_centroid(i).norm() > surface::CENTROID_OFFSET * l0
     }
 
     /// Pressure gradient, Koshizuka et al. (1998): (D/n0) sum_j (p_j - p_min) r_ij w / r^2 with

@@ -296,6 +296,11 @@ impl Solver {
         self.substeps_total
     }
 
+    /// Worker threads of the solver's pool (what `settings().threads` = 0 resolved to).
+    pub fn worker_threads(&self) -> usize {
+        self.pool.current_num_threads()
+    }
+
     pub fn last_report(&self) -> &AdvanceReport {
         &self.last
     }
@@ -646,16 +651,7 @@ impl Solver {
             .collect();
         let surface: Vec<bool> = (0..n_a)
             .into_par_iter()
-            .map(|i| {
-                let ni = density_number[i];
-                if ni < scheme::surface::BETA_SURE * n0 {
-                    return true;
-                }
-                if ni >= scheme::surface::BETA * n0 {
-                    return false;
-                }
-                ops.neighbour_centroid(i).norm() > scheme::surface::CENTROID_OFFSET * l0
-            })
+            .map(|i| ops.is_surface(i, density_number[i], l0))
             .collect();
         let n_surface = surface.iter().filter(|s| **s).count();
         clock.lap(&mut profile.density);

@@ -344,6 +344,14 @@ pub(crate) mod tests {
     use super::*;
     use sprs::TriMat;
 
+    /// Largest |x_i - exact_i|.
+    pub(crate) fn max_error(x: &[f64], exact: &[f64]) -> f64 {
+        x.iter()
+            .zip(exact)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max)
+    }
+
     /// 2D 5-point Laplacian with a Dirichlet boundary: SPD, with a known solution.
     pub(crate) fn poisson(n: usize) -> CsMat<f64> {
         let mut t = TriMat::new((n * n, n * n));
@@ -383,11 +391,7 @@ pub(crate) mod tests {
             let mut x = vec![0.0; 1600];
             let rep = solve(&a, &b, &mut x, 1e-10, 2000, kind);
             assert!(rep.converged);
-            let err = x
-                .iter()
-                .zip(&exact)
-                .map(|(a, b)| (a - b).abs())
-                .fold(0.0, f64::max);
+            let err = max_error(&x, &exact);
             assert!(err < 1e-7, "{kind:?} error {err}");
             its.push(rep.iterations);
         }

@@ -299,7 +299,7 @@ impl TeamPreconditioner for Mapped<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::mps::pressure::pcg::tests::poisson;
+    use crate::mps::pressure::pcg::tests::{max_error, poisson};
 
     /// A two-member team (hybrid Gauss-Seidel, sums in another order) and one thread both
     /// reach the exact solution of a 3600-unknown Poisson problem, in about as many iterations.
@@ -329,11 +329,7 @@ mod tests {
                 FrozenMultigrid::solve(Some(&kept), &system, &b, &mut x, 1e-10, 200, threads)
             });
             assert!(report.converged, "{threads} threads: {report:?}");
-            let err = x
-                .iter()
-                .zip(&exact)
-                .map(|(a, b)| (a - b).abs())
-                .fold(0.0, f64::max);
+            let err = max_error(&x, &exact);
             assert!(err < 1e-7, "{threads} threads: error {err}");
             results.push((report.iterations, x));
         }
