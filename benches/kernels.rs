@@ -57,7 +57,7 @@ fn run() {
             n_pressure: n_active,
         };
         let surface: Vec<bool> = (0..n_active)
-            .map(|i| ops.number_density(i) < 0.97 * lattice.n0)
+            .map(|i| ops.is_surface(i, ops.number_density(i), l0))
             .collect();
         let dt = 1e-3;
         let assemble = median_ms(11, || {
