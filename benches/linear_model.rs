@@ -2,10 +2,16 @@
 //! with the Rust `fmi` crate and stepped at 1 ms through the FMI layer, one fmi2SetReal of the
 //! roll, one fmi2DoStep and one fmi2GetReal of force and moment per step. Prints wall time per
 //! simulated second (median of 5 runs of 20 simulated seconds) for the default tank and the
-//! SPHERIC Test 10 tank. Run scripts/build-fmu first.
+//! SPHERIC Test 10 tank (MPS_BENCH_SECONDS sets the simulated time); then the model alone (`modal::ModalTank` stepped from Rust with the
+//! same cubic Hermite input interpolation), so that the FMI layer's share is visible. Run
+//! scripts/build-fmu first.
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
+use mps_tank::modal::{ModalSettings, ModalTank};
+use mps_tank::mps::kinematics::HermiteMotion;
+use mps_tank::mps::scene::default_probes;
+use mps_tank::mps::{SceneConfig, TankKinematics, Vec2};
 use std::time::Instant;
 
 const VR_TANK_LENGTH: u32 = 1;
@@ -16,10 +22,19 @@ const VR_MODEL: u32 = 15;
 const VR_THETA: u32 = 202;
 const VR_OUT: [u32; 3] = [330, 331, 332];
 
+const TANKS: [(&str, (f64, f64, f64)); 2] = [
+    ("default 1 m x 0.6 m", (1.0, 0.6, 0.3)),
+    ("SPHERIC 10 0.9 x 0.508", (0.9, 0.508, 0.093)),
+];
+
 fn main() {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fmu/MpsTank.fmu");
     let import: Fmi2Import = fmi::import::from_path(&path).expect("run scripts/build-fmu first");
-    let (h, simulated) = (1e-3, 20.0);
+    let simulated = std::env::var("MPS_BENCH_SECONDS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(20.0);
+    let h = 1e-3;
     let steps = (simulated / h) as usize;
     println!(
         "linear model through the FMI layer (fmi crate), {h} s steps, {simulated} s simulated"
@@ -28,10 +43,7 @@ fn main() {
         "{:<24} {:>14} {:>16}",
         "tank", "us per sim. s", "x real time"
     );
-    for (name, (l, ht, d)) in [
-        ("default 1 m x 0.6 m", (1.0, 0.6, 0.3)),
-        ("SPHERIC 10 0.9 x 0.508", (0.9, 0.508, 0.093)),
-    ] {
+    for (name, (l, ht, d)) in TANKS {
         let mut times = Vec::new();
         let mut check = 0.0;
         for run in 0..5 {
@@ -56,6 +68,54 @@ fn main() {
                 tank.do_step(t, h, true).unwrap();
                 tank.get_real(&VR_OUT, &mut out).unwrap();
                 check += out[2];
+            }
+            times.push(start.elapsed().as_secs_f64() / simulated);
+        }
+        times.sort_by(f64::total_cmp);
+        let median = times[times.len() / 2];
+        println!(
+            "{name:<24} {:>14.1} {:>16.0}   (moment checksum {check:.3e})",
+            median * 1e6,
+            1.0 / median
+        );
+    }
+    model_alone(h, simulated);
+}
+
+/// The same roll through `ModalTank::advance_to`, the pose and rate at each step's end given
+/// as the FMU's Hermite interpolation receives them.
+fn model_alone(h: f64, simulated: f64) {
+    let steps = (simulated / h) as usize;
+    println!("the model alone (modal::ModalTank, no FMI)");
+    for (name, (l, ht, d)) in TANKS {
+        let scene = SceneConfig {
+            tank_length: l,
+            tank_height: ht,
+            fluid_depth: d,
+            pivot: Vec2::new(0.5 * l, 0.0),
+            sensors: default_probes::sensors(l, ht),
+            gauges: default_probes::gauges(l),
+            ..SceneConfig::default()
+        };
+        let mut times = Vec::new();
+        let mut check = 0.0;
+        for _ in 0..5 {
+            let mut tank = ModalTank::new(scene.clone(), ModalSettings::default()).unwrap();
+            tank.place_rigidly(TankKinematics::AT_REST).unwrap();
+            let start = Instant::now();
+            for k in 0..steps {
+                let (t, t1) = (k as f64 * h, (k + 1) as f64 * h);
+                let now = *tank.kinematics();
+                let motion = HermiteMotion {
+                    t0: t,
+                    h,
+                    p0: [now.pose.x, now.pose.z, now.pose.theta],
+                    v0: [now.velocity.x, now.velocity.z, now.velocity.theta],
+                    p1: [0.0, 0.0, 0.02 * (3.0 * t1).sin()],
+                    v1: [0.0, 0.0, 0.06 * (3.0 * t1).cos()],
+                };
+                tank.advance_to(t1, &motion).unwrap();
+                check += tank.force_and_moment().1;
             }
             times.push(start.elapsed().as_secs_f64() / simulated);
         }

@@ -229,27 +229,31 @@ pub struct ModelInfo {
     pub osp_ports: Vec<OspPort>,
 }
 
-/// The causality of every (type, value reference), sorted for a binary search: a master reads
-/// and writes values every step, and a scan of the table cost more than a linear model's step.
+/// The causality of every (type, value reference), in one table per type indexed by the value
+/// reference: a master reads and writes values every step, and even a binary search (its
+/// mispredicted branches) cost a fair share of a linear model's step.
 #[derive(Clone, Debug)]
-pub struct CausalityIndex(Vec<((VarType, u32), Causality)>);
+pub struct CausalityIndex([Vec<Option<Causality>>; 4]);
 
 impl CausalityIndex {
     pub fn new(info: &ModelInfo) -> Self {
-        let mut v: Vec<_> = info
-            .variables
-            .iter()
-            .map(|v| ((v.var_type, v.value_reference), v.causality))
-            .collect();
-        v.sort_by_key(|e| e.0);
-        Self(v)
+        let mut tables: [Vec<Option<Causality>>; 4] = Default::default();
+        for v in &info.variables {
+            let table = &mut tables[v.var_type as usize];
+            let at = v.value_reference as usize;
+            if table.len() <= at {
+                table.resize(at + 1, None);
+            }
+            table[at] = Some(v.causality);
+        }
+        Self(tables)
     }
 
     pub fn causality(&self, var_type: VarType, vr: u32) -> Option<Causality> {
-        self.0
-            .binary_search_by_key(&(var_type, vr), |e| e.0)
-            .ok()
-            .map(|k| self.0[k].1)
+        self.0[var_type as usize]
+            .get(vr as usize)
+            .copied()
+            .flatten()
     }
 }
 

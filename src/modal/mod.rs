@@ -79,16 +79,17 @@ impl std::error::Error for ModalError {}
 /// middle of each sub-step (exact for forcing quadratic in time), so this resolves the motion.
 const SUBSTEPS_PER_PERIOD: f64 = 40.0;
 
-/// The pressure fields the model combines, in the order of `Coefficients::field`: the
-/// hydrostatic head (h - z), the tilt (x - L/2), the rotation -(Omega - mean Omega), and minus
-/// each mode's potential.
+/// The pressure fields the model combines: the hydrostatic head (h - z), the tilt (x - L/2),
+/// the rotation -(Omega - mean Omega), and minus each mode's potential. Their coefficients
+/// (per unit density) are [-g_eff,z, g_eff,x, theta'', R_1', ..., R_N']: the first three, the
+/// drivers, from the motion; the rest from the modes.
 const FIXED_FIELDS: usize = 3;
 
-/// What a pressure is made of at one instant: the coefficient of each field.
-#[derive(Clone, Debug, Default, PartialEq)]
-struct Coefficients {
-    /// [-g_eff,z, g_eff,x, theta'', R_1', ..., R_N'] (per unit density).
-    field: Vec<f64>,
+/// Which value of the last advance an output is: its end, or its mean over the advance.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Sample {
+    End,
+    Mean,
 }
 
 /// The modal tank.
@@ -100,7 +101,7 @@ pub struct ModalTank {
     modes: Vec<Mode>,
     damping: Vec<f64>,
     /// Per field: force and moment per unit breadth and density.
-    field_loads: Vec<Load>,
+    field_loads: FieldLoads,
     /// Per sensor: the value of each field at its point; and whether it lies above the mean
     /// free surface (read from the local surface, see `sensor_pressure`).
     sensor_fields: Vec<Vec<f64>>,
@@ -113,39 +114,113 @@ pub struct ModalTank {
     kinematics: TankKinematics,
     beta: Vec<f64>,
     beta_rate: Vec<f64>,
-    /// Coefficients at the end of the last advance, their time means over it, and the largest
-    /// sensor pressure seen in it.
-    end: Coefficients,
-    mean: Coefficients,
+    /// The drivers at the end of the last advance and their means over it, the modal rates at
+    /// its start and its length (0 when it was empty: the means are then the end's). Outputs
+    /// are formed from these when read, so a step pays only for what the master reads.
+    end_drivers: [f64; FIXED_FIELDS],
+    mean_drivers: [f64; FIXED_FIELDS],
+    rate_start: Vec<f64>,
+    span: f64,
     /// Largest sensor pressures at the sub-step ends before the last (f64::MIN when the
     /// advance was one sub-step): with the end's, the maximum over the advance.
     sensor_max: Vec<f64>,
-    /// Mean force and moment over the last advance (tank frame, for the breadth).
-    load: (Vec2, f64),
     /// Per mode, the constants of its update.
-    mode_steps: Vec<ModeStep>,
+    table: ModeTable,
     substeps: usize,
     steepness: f64,
-    /// Discrete propagators, cached for the last sub-step length (not state: rebuilt on use).
-    propagator: Option<(f64, Vec<Propagator>)>,
+    /// The sub-step update, cached for the last sub-step length (its length is state: see
+    /// `ensure_step_map`).
+    step_map: Option<StepMap>,
+    /// Not state: the motion's samples of the advance in progress, kept for their capacity, and
+    /// the rotation of the last sample, which the next advance starts from.
+    samples: Vec<(f64, TankKinematics)>,
+    rotation: Option<Rotation>,
 }
 
-/// A mode's constants in the update: 1 / sigma^2, 2 zeta sigma, and its forcing per unit tilt
-/// and per unit angular acceleration (-kappa X_n, -kappa Omega_n).
+/// sin and cos of a roll angle.
 #[derive(Clone, Copy, Debug)]
-struct ModeStep {
-    inv_s2: f64,
-    zs: f64,
-    by_tilt: f64,
-    by_rotation: f64,
+struct Rotation {
+    theta: f64,
+    sin: f64,
+    cos: f64,
 }
 
-/// One mode's exact update over a sub-step of length dt for a forcing quadratic in time,
-/// f(s) = f0 + f1 s + f2 s^2: the homogeneous transition and the particular solution's terms.
-#[derive(Clone, Copy, Debug)]
-struct Propagator {
-    /// [[y, y'] from [y, y']] of the damped oscillator over dt.
-    m: [[f64; 2]; 2],
+impl Rotation {
+    fn of(theta: f64) -> Self {
+        let (sin, cos) = theta.sin_cos();
+        Self { theta, sin, cos }
+    }
+
+    /// The rotation of `theta` from this one by the angle-sum formulas, the small turn's sine
+    /// and cosine from their series (below 0.05 rad the first omitted terms are under 1e-19
+    /// relative): a step's midpoint without a libm call.
+    fn turned_to(self, theta: f64) -> Self {
+        let d = theta - self.theta;
+        if d.abs() > 0.05 {
+            return Self::of(theta);
+        }
+        let d2 = d * d;
+        // Horner in d^2 with the factorials' ratios as products (no division on this path).
+        let series = |c: [f64; 4]| {
+            1.0 - d2 * c[0] * (1.0 - d2 * c[1] * (1.0 - d2 * c[2] * (1.0 - d2 * c[3])))
+        };
+        let sd = d * series([1.0 / 6.0, 1.0 / 20.0, 1.0 / 42.0, 1.0 / 72.0]);
+        let cd = series([1.0 / 2.0, 1.0 / 12.0, 1.0 / 30.0, 1.0 / 56.0]);
+        Self {
+            theta,
+            sin: self.sin * cd + self.cos * sd,
+            cos: self.cos * cd - self.sin * sd,
+        }
+    }
+}
+
+/// Force and moment of each pressure field per unit breadth and density, one array per
+/// component.
+#[derive(Clone, Debug, Default)]
+struct FieldLoads {
+    fx: Vec<f64>,
+    fz: Vec<f64>,
+    moment: Vec<f64>,
+}
+
+impl FieldLoads {
+    fn push(&mut self, load: Load) {
+        self.fx.push(load.fx);
+        self.fz.push(load.fz);
+        self.moment.push(load.moment);
+    }
+}
+
+/// Per mode, one array per constant (so that the loops over the modes vectorise): its
+/// forcing per unit tilt and per unit angular acceleration (-kappa X_n, -kappa Omega_n),
+/// 2 zeta sigma, sigma^2 and 1 / kappa.
+#[derive(Clone, Debug, Default)]
+struct ModeTable {
+    by_tilt: Vec<f64>,
+    by_rotation: Vec<f64>,
+    zs: Vec<f64>,
+    sigma2: Vec<f64>,
+    inv_kappa: Vec<f64>,
+}
+
+/// Inputs of the sub-step update of a mode: its amplitude and rate at the start and the
+/// quadratic fits u0 + u1 s + u2 s^2 of the tilt forcing and a0 + a1 s + a2 s^2 of the angular
+/// acceleration.
+const STEP_INPUTS: usize = 8;
+
+/// Modes updated together: one vector register of f64 with AVX2.
+const LANES: usize = 4;
+
+/// Every mode's exact update over a sub-step of length `h` for forcing quadratic in time: the
+/// amplitude and rate at the end as linear combinations of the `STEP_INPUTS`. Stored by blocks
+/// of `LANES` modes, per block the weights of each input to the amplitudes and then to the
+/// rates, a row of `LANES` each, so that one block is one contiguous run of memory (a
+/// per-input array each would need more pointers than there are registers). Lanes past the
+/// last mode are zero.
+#[derive(Clone, Debug)]
+struct StepMap {
+    h: f64,
+    blocks: Vec<[[f64; LANES]; 2 * STEP_INPUTS]>,
 }
 
 impl ModalTank {
@@ -178,16 +253,13 @@ impl ModalTank {
             (m.k * x).cos() * ((m.k * (z - h)).exp() + (-m.k * (z + h)).exp())
                 / (1.0 + (-2.0 * m.k * h).exp())
         };
-        let mut field_loads = vec![
-            basin.wall_load(|_, z| h - z),
-            basin.wall_load(|x, _| x - 0.5 * l),
-            basin.wall_load(|x, z| -(basin.stokes_joukowski(x, z) - omega_mean)),
-        ];
-        field_loads.extend(
-            modes
-                .iter()
-                .map(|m| basin.wall_load(|x, z| -mode_shape(m, x, z))),
-        );
+        let mut field_loads = FieldLoads::default();
+        field_loads.push(basin.wall_load(|_, z| h - z));
+        field_loads.push(basin.wall_load(|x, _| x - 0.5 * l));
+        field_loads.push(basin.wall_load(|x, z| -(basin.stokes_joukowski(x, z) - omega_mean)));
+        for m in &modes {
+            field_loads.push(basin.wall_load(|x, z| -mode_shape(m, x, z)));
+        }
         let sensor_fields = scene
             .sensors
             .iter()
@@ -209,16 +281,20 @@ impl ModalTank {
             .iter()
             .map(|s| (s.y > h).then(|| shape(s.x)))
             .collect();
-        let mode_steps = modes
-            .iter()
-            .zip(&damping)
-            .map(|(m, &zeta): (&Mode, &f64)| ModeStep {
-                inv_s2: 1.0 / (m.sigma * m.sigma),
-                zs: 2.0 * zeta * m.sigma,
-                by_tilt: -m.kappa * m.x_projection,
-                by_rotation: -m.kappa * m.omega_projection,
-            })
-            .collect();
+        let table = ModeTable {
+            by_tilt: modes.iter().map(|m| -m.kappa * m.x_projection).collect(),
+            by_rotation: modes
+                .iter()
+                .map(|m| -m.kappa * m.omega_projection)
+                .collect(),
+            zs: modes
+                .iter()
+                .zip(&damping)
+                .map(|(m, zeta)| 2.0 * zeta * m.sigma)
+                .collect(),
+            sigma2: modes.iter().map(|m| m.sigma * m.sigma).collect(),
+            inv_kappa: modes.iter().map(|m| 1.0 / m.kappa).collect(),
+        };
         let n = modes.len();
         let mut tank = Self {
             gauge_shapes,
@@ -231,21 +307,22 @@ impl ModalTank {
             kinematics: TankKinematics::AT_REST,
             beta: vec![0.0; n],
             beta_rate: vec![0.0; n],
-            end: Coefficients::default(),
-            mean: Coefficients::default(),
+            end_drivers: [0.0; FIXED_FIELDS],
+            mean_drivers: [0.0; FIXED_FIELDS],
+            rate_start: vec![0.0; n],
+            span: 0.0,
             sensor_max: vec![f64::MIN; scene.sensors.len()],
-            load: (Vec2::zeros(), 0.0),
-            mode_steps,
+            table,
             substeps: 0,
             steepness: 0.0,
-            propagator: None,
+            step_map: None,
+            samples: Vec::new(),
+            rotation: None,
             modes,
             scene,
             settings,
         };
-        tank.end = tank.coefficients(&TankKinematics::AT_REST);
-        tank.mean = tank.end.clone();
-        tank.load = tank.mean_load();
+        tank.hold(&TankKinematics::AT_REST);
         Ok(tank)
     }
 
@@ -291,27 +368,46 @@ impl ModalTank {
             self.beta_rate[n] = 0.0;
         }
         self.kinematics = kin;
-        self.end = self.coefficients(&kin);
-        self.mean = self.end.clone();
-        self.load = self.mean_load();
+        self.hold(&kin);
         Ok(())
+    }
+
+    /// Outputs of an empty advance at kinematics `kin`: the means are the end's.
+    fn hold(&mut self, kin: &TankKinematics) {
+        self.end_drivers = self.drivers(kin, Rotation::of(kin.pose.theta));
+        self.mean_drivers = self.end_drivers;
+        self.rate_start.copy_from_slice(&self.beta_rate);
+        self.span = 0.0;
     }
 
     /// -g_eff,x: what drives the modes through the tilt, ~ a_x + g theta.
     fn tilt_forcing(&self, kin: &TankKinematics) -> f64 {
-        -self.effective_gravity(kin).x
+        -self.drivers(kin, Rotation::of(kin.pose.theta))[1]
     }
 
-    /// The fixed fields' coefficients under `kin`: [-g_eff,z, g_eff,x, theta''].
-    fn drivers(&self, kin: &TankKinematics) -> [f64; FIXED_FIELDS] {
-        let g = self.effective_gravity(kin);
+    /// The fixed fields' coefficients under `kin`, whose roll angle is `rot`:
+    /// [-g_eff,z, g_eff,x, theta''], g_eff the gravity less the pivot's acceleration in the
+    /// tank frame.
+    fn drivers(&self, kin: &TankKinematics, rot: Rotation) -> [f64; FIXED_FIELDS] {
+        let (ax, az) = (
+            -kin.acceleration.x,
+            -self.scene.gravity - kin.acceleration.z,
+        );
+        let g = Vec2::new(rot.cos * ax + rot.sin * az, -rot.sin * ax + rot.cos * az);
         [-g.y, g.x, kin.acceleration.theta]
     }
 
-    /// Gravity less the pivot's acceleration, in the tank frame.
-    fn effective_gravity(&self, kin: &TankKinematics) -> Vec2 {
-        let a = Vec2::new(kin.acceleration.x, kin.acceleration.z);
-        kin.rotate_to_tank(Vec2::new(0.0, -self.scene.gravity) - a)
+    /// The rotation of `theta`, reusing the last sample's when the angle is the same (an
+    /// advance starts where the last one ended): one sine and cosine fewer per step.
+    fn rotation(&mut self, theta: f64) -> Rotation {
+        match self.rotation {
+            Some(r) if r.theta.to_bits() == theta.to_bits() => r,
+            _ => {
+                let r = Rotation::of(theta);
+                self.rotation = Some(r);
+                r
+            }
+        }
     }
 
     /// Advances to exactly `t_end` under `motion`.
@@ -324,7 +420,9 @@ impl ModalTank {
         }
         let span = t_end - self.time;
         if span <= 1e-12 * t_end.abs().max(1.0) {
-            self.mean = self.end.clone();
+            self.mean_drivers = self.end_drivers;
+            self.rate_start.copy_from_slice(&self.beta_rate);
+            self.span = 0.0;
             self.sensor_max.iter_mut().for_each(|m| *m = f64::MIN);
             self.substeps = 0;
             self.steepness = self.steepness_of(&self.beta);
@@ -333,62 +431,59 @@ impl ModalTank {
         let longest = 2.0 * std::f64::consts::PI / (self.modes[0].sigma * SUBSTEPS_PER_PERIOD);
         let pieces = (span / longest).ceil().max(1.0) as usize;
         let dt = span / pieces as f64;
-        // Every sample of the motion first: a motion that is not finite anywhere in the step
-        // leaves the state as it was.
-        let mut samples = Vec::with_capacity(2 * pieces + 1);
-        let mut times = Vec::with_capacity(pieces + 1);
+        // Every sample of the motion first (start, then middle and end of each sub-step): a
+        // motion that is not finite anywhere in the step leaves the state as it was.
+        let mut samples = std::mem::take(&mut self.samples);
+        samples.clear();
         let mut t = self.time;
-        times.push(t);
-        samples.push(motion.kinematics(t));
+        samples.push((t, motion.kinematics(t)));
         for piece in 0..pieces {
             let t1 = if piece + 1 == pieces { t_end } else { t + dt };
-            samples.push(motion.kinematics(0.5 * (t + t1)));
-            samples.push(motion.kinematics(t1));
-            times.push(t1);
+            let tm = 0.5 * (t + t1);
+            samples.push((tm, motion.kinematics(tm)));
+            samples.push((t1, motion.kinematics(t1)));
             t = t1;
         }
-        if let Some(k) = samples.iter().position(|k| !k.is_finite()) {
-            return Err(ModalError::InvalidMotion {
-                time: times[k.div_ceil(2)],
-            });
+        if let Some((time, _)) = samples.iter().find(|(_, k)| !k.is_finite()) {
+            let time = *time;
+            self.samples = samples;
+            return Err(ModalError::InvalidMotion { time });
         }
-        let rate_start = self.beta_rate.clone();
+        // The mean of R_n' = beta_n'' / kappa_n over the advance is its rate's change over the
+        // span.
+        self.rate_start.copy_from_slice(&self.beta_rate);
         let mut sum = [0.0; FIXED_FIELDS];
+        self.sensor_max.iter_mut().for_each(|m| *m = f64::MIN);
         let mut steepness = 0.0f64;
-        let mut intermediate_max = vec![f64::MIN; self.scene.sensors.len()];
-        let mut d0 = self.drivers(&samples[0]);
+        let kin0 = samples[0].1;
+        let mut rot0 = self.rotation(kin0.pose.theta);
+        let mut d0 = self.drivers(&kin0, rot0);
         for piece in 0..pieces {
-            let h = times[piece + 1] - times[piece];
-            let (dm, d1) = (
-                self.drivers(&samples[2 * piece + 1]),
-                self.drivers(&samples[2 * piece + 2]),
-            );
+            let kin_m = samples[2 * piece + 1].1;
+            let (t1, kin1) = samples[2 * piece + 2];
+            let h = t1 - samples[2 * piece].0;
+            let dm = self.drivers(&kin_m, rot0.turned_to(kin_m.pose.theta));
+            let rot1 = self.rotation(kin1.pose.theta);
+            let d1 = self.drivers(&kin1, rot1);
+            rot0 = rot1;
             // The modes are driven by the tilt (-g_eff,x) and the angular acceleration, each
             // fitted by a quadratic in s = time since the sub-step's start.
+            let inv_h = 1.0 / h;
             let quad = |f0: f64, fm: f64, f1: f64| {
-                let c1 = (4.0 * fm - 3.0 * f0 - f1) / h;
-                let c2 = 2.0 * (f0 + f1 - 2.0 * fm) / (h * h);
+                let c1 = (4.0 * fm - 3.0 * f0 - f1) * inv_h;
+                let c2 = 2.0 * (f0 + f1 - 2.0 * fm) * (inv_h * inv_h);
                 (f0, c1, c2)
             };
             let (u0, u1, u2) = quad(-d0[1], -dm[1], -d1[1]);
             let (a0, a1, a2) = quad(d0[2], dm[2], d1[2]);
-            self.ensure_propagators(h);
-            let props = &self.propagator.as_ref().expect("propagators for h").1;
-            for (n, c) in self.mode_steps.iter().enumerate() {
-                let (f0, f1, f2) = (
-                    c.by_tilt * u0 + c.by_rotation * a0,
-                    c.by_tilt * u1 + c.by_rotation * a1,
-                    c.by_tilt * u2 + c.by_rotation * a2,
-                );
-                // Particular solution y_p = p0 + p1 s + p2 s^2 of y'' + zs y' + s2 y = f.
-                let p2 = f2 * c.inv_s2;
-                let p1 = (f1 - 2.0 * c.zs * p2) * c.inv_s2;
-                let p0 = (f0 - 2.0 * p2 - c.zs * p1) * c.inv_s2;
-                let (y0, v0) = (self.beta[n] - p0, self.beta_rate[n] - p1);
-                let pm = props[n].m;
-                self.beta[n] = pm[0][0] * y0 + pm[0][1] * v0 + p0 + (p1 + p2 * h) * h;
-                self.beta_rate[n] = pm[1][0] * y0 + pm[1][1] * v0 + p1 + 2.0 * p2 * h;
-            }
+            self.ensure_step_map(h);
+            let map = self.step_map.as_ref().expect("step map for h");
+            step_modes(
+                map,
+                [u0, u1, u2, a0, a1, a2],
+                &mut self.beta,
+                &mut self.beta_rate,
+            );
             // Time integrals of the fixed fields' coefficients (Simpson: exact for the cubic
             // Hermite motion's angular acceleration and very nearly so for the rest).
             for j in 0..FIXED_FIELDS {
@@ -397,92 +492,121 @@ impl ModalTank {
             d0 = d1;
             steepness = steepness.max(self.steepness_of(&self.beta));
             if piece + 1 < pieces {
-                let now =
-                    self.coefficients_with(&samples[2 * piece + 2], &self.beta, &self.beta_rate);
-                for (k, mx) in intermediate_max.iter_mut().enumerate() {
-                    *mx = mx.max(self.sensor_pressure_at(k, &now));
+                for k in 0..self.sensor_max.len() {
+                    let p = self
+                        .pressure_from(k, &d1, || self.weighted_at(&d1, &self.sensor_fields[k]));
+                    self.sensor_max[k] = self.sensor_max[k].max(p);
                 }
             }
         }
-        // Means over the advance: Simpson's for the fixed fields, and for R_n' its change over
-        // the span (R_n = beta_n' / kappa_n).
-        let mut mean = std::mem::take(&mut self.mean.field);
-        mean.clear();
-        mean.extend(sum.iter().map(|s| s / span));
-        mean.extend(
-            self.modes
-                .iter()
-                .enumerate()
-                .map(|(n, m)| (self.beta_rate[n] - rate_start[n]) / (m.kappa * span)),
-        );
-        self.mean.field = mean;
-        let kin1 = samples[2 * pieces];
-        self.end = self.coefficients_with(&kin1, &self.beta, &self.beta_rate);
+        self.end_drivers = d0;
+        self.mean_drivers = sum.map(|s| s / span);
+        self.span = span;
         self.time = t_end;
-        self.kinematics = kin1;
-        self.sensor_max = intermediate_max;
+        self.kinematics = samples[2 * pieces].1;
+        self.samples = samples;
         self.substeps = pieces;
         self.steepness = steepness;
-        self.load = self.mean_load();
         Ok(())
     }
 
-    /// Builds the discrete propagators for sub-steps of length `h` unless those cached are for
-    /// a length within a relative 1e-9 of it: a master's steps t_(k+1) - t_k differ in their
+    /// Builds the sub-step map for sub-steps of length `h` unless the cached one is for a
+    /// length within a relative 1e-9 of it: a master's steps t_(k+1) - t_k differ in their
     /// last bits, and one build per step size instead of per step is most of the model's
     /// speed. The cached length is part of the state, so a restored run continues bit for bit.
-    fn ensure_propagators(&mut self, h: f64) {
-        if matches!(&self.propagator, Some((cached, _)) if (cached - h).abs() <= 1e-9 * h) {
+    fn ensure_step_map(&mut self, h: f64) {
+        if matches!(&self.step_map, Some(map) if (map.h - h).abs() <= 1e-9 * h) {
             return;
         }
-        self.build_propagators(h);
+        self.build_step_map(h);
     }
 
-    fn build_propagators(&mut self, h: f64) {
-        let props = self
-            .modes
-            .iter()
-            .zip(&self.damping)
-            .map(|(m, &zeta)| {
-                let (w, zw) = (m.sigma, zeta * m.sigma);
-                let wd = w * (1.0 - zeta * zeta).sqrt();
-                let (e, (s, c)) = ((-zw * h).exp(), (wd * h).sin_cos());
-                Propagator {
-                    m: [
-                        [e * (c + zw / wd * s), e * s / wd],
-                        [-e * w * w / wd * s, e * (c - zw / wd * s)],
-                    ],
-                }
-            })
-            .collect();
-        self.propagator = Some((h, props));
+    fn build_step_map(&mut self, h: f64) {
+        let n = self.modes.len();
+        let mut map = StepMap {
+            h,
+            blocks: vec![[[0.0; LANES]; 2 * STEP_INPUTS]; n.div_ceil(LANES)],
+        };
+        let t = &self.table;
+        for (i, (m, &zeta)) in self.modes.iter().zip(&self.damping).enumerate() {
+            // The damped oscillator's transition over h, [y, y'] from [y, y'].
+            let (w, zw) = (m.sigma, zeta * m.sigma);
+            let wd = w * (1.0 - zeta * zeta).sqrt();
+            let (e, (sn, cs)) = ((-zw * h).exp(), (wd * h).sin_cos());
+            let pm = [
+                [e * (cs + zw / wd * sn), e * sn / wd],
+                [-e * w * w / wd * sn, e * (cs - zw / wd * sn)],
+            ];
+            // The particular solution y_p = p0 + p1 s + p2 s^2 of y'' + zs y' + sigma^2 y
+            // = f0 + f1 s + f2 s^2, and the end state from the start (y - y_p, y' - y_p').
+            let (inv_s2, zs) = (1.0 / t.sigma2[i], t.zs[i]);
+            let respond = |f: [f64; 3]| {
+                let p2 = f[2] * inv_s2;
+                let p1 = (f[1] - 2.0 * zs * p2) * inv_s2;
+                let p0 = (f[0] - 2.0 * p2 - zs * p1) * inv_s2;
+                (
+                    -pm[0][0] * p0 - pm[0][1] * p1 + p0 + (p1 + p2 * h) * h,
+                    -pm[1][0] * p0 - pm[1][1] * p1 + p1 + 2.0 * p2 * h,
+                )
+            };
+            let (block, lane) = (&mut map.blocks[i / LANES], i % LANES);
+            let (to_beta, to_rate) = block.split_at_mut(STEP_INPUTS);
+            [to_beta[0][lane], to_beta[1][lane]] = pm[0];
+            [to_rate[0][lane], to_rate[1][lane]] = pm[1];
+            for j in 0..3 {
+                let mut unit = [0.0; 3];
+                unit[j] = 1.0;
+                let (b, r) = respond(unit);
+                to_beta[2 + j][lane] = t.by_tilt[i] * b;
+                to_rate[2 + j][lane] = t.by_tilt[i] * r;
+                to_beta[5 + j][lane] = t.by_rotation[i] * b;
+                to_rate[5 + j][lane] = t.by_rotation[i] * r;
+            }
+        }
+        self.step_map = Some(map);
     }
 
-    /// The coefficients of the current state under kinematics `kin`.
-    fn coefficients(&self, kin: &TankKinematics) -> Coefficients {
-        self.coefficients_with(kin, &self.beta, &self.beta_rate)
+    /// The drivers of `sample`, and whether its modal coefficients are the mean's.
+    fn drivers_of(&self, sample: Sample) -> (&[f64; FIXED_FIELDS], bool) {
+        if sample == Sample::Mean && self.span > 0.0 {
+            (&self.mean_drivers, true)
+        } else {
+            (&self.end_drivers, false)
+        }
     }
 
-    fn coefficients_with(&self, kin: &TankKinematics, beta: &[f64], rate: &[f64]) -> Coefficients {
-        let d = self.drivers(kin);
-        let (u, alpha) = (-d[1], d[2]);
-        let mut field = Vec::with_capacity(FIXED_FIELDS + self.modes.len());
-        field.extend_from_slice(&d);
-        field.extend(self.modes.iter().enumerate().map(|(n, m)| {
-            let forcing = -m.kappa * (m.x_projection * u + m.omega_projection * alpha);
-            let accel =
-                forcing - 2.0 * self.damping[n] * m.sigma * rate[n] - m.sigma * m.sigma * beta[n];
-            accel / m.kappa
-        }));
-        Coefficients { field }
+    /// sum_j w_j c_j over the pressure coefficients c of `sample` (see `FIXED_FIELDS`): every
+    /// output is one such sum.
+    fn weighted(&self, sample: Sample, w: &[f64]) -> f64 {
+        let (drivers, mean) = self.drivers_of(sample);
+        if !mean {
+            return self.weighted_at(drivers, w);
+        }
+        let (fixed, modal) = w.split_at(FIXED_FIELDS);
+        let n = self.beta.len();
+        let (rate, start, ik) = (
+            &self.beta_rate[..n],
+            &self.rate_start[..n],
+            &self.table.inv_kappa[..n],
+        );
+        let acc = sum_lanes(n, |i| modal[i] * (rate[i] - start[i]) * ik[i]);
+        dot3(fixed, drivers) + acc / self.span
     }
 
-    /// Sensor pressures \[Pa\] for the coefficients `c` and the current surface. Below the mean
-    /// surface the linear field; above it (near the waterline, on the roof) the head of the
-    /// local surface in the effective gravity. Never below zero (no tension).
-    fn sensor_pressures(&self, c: &Coefficients) -> Vec<f64> {
+    /// As `weighted`, for the present modal state under `drivers`.
+    fn weighted_at(&self, drivers: &[f64; FIXED_FIELDS], w: &[f64]) -> f64 {
+        let (fixed, modal) = w.split_at(FIXED_FIELDS);
+        let t = &self.table;
+        let acc = sum_lanes(self.beta.len(), |i| {
+            modal[i] * t.modal_coefficient(i, drivers, self.beta[i], self.beta_rate[i])
+        });
+        dot3(fixed, drivers) + acc
+    }
+
+    /// Sensor pressures \[Pa\] of `sample` (see `pressure_from`).
+    fn sensor_pressures(&self, sample: Sample) -> Vec<f64> {
         (0..self.scene.sensors.len())
-            .map(|k| self.sensor_pressure_at(k, c))
+            .map(|k| self.sensor_pressure_at(k, sample))
             .collect()
     }
 
@@ -529,36 +653,36 @@ impl ModalTank {
 
     /// Sensor pressures at the end of the last advance \[Pa\].
     pub fn sensor_pressure(&self) -> Vec<f64> {
-        self.sensor_pressures(&self.end)
+        self.sensor_pressures(Sample::End)
     }
 
     /// Sensor pressures averaged over the last advance \[Pa\] (the field is linear in the
     /// coefficients, so it is the field of their means; the surface term of a sensor above the
     /// mean surface is taken at the end).
     pub fn sensor_mean(&self) -> Vec<f64> {
-        self.sensor_pressures(&self.mean)
+        self.sensor_pressures(Sample::Mean)
     }
 
     /// Largest pressure of sensor k at the sub-step ends of the last advance \[Pa\] (as the
     /// particle model's `p_max`).
     pub fn sensor_max(&self, k: usize) -> f64 {
-        self.sensor_max[k].max(self.sensor_pressure_at(k, &self.end))
+        self.sensor_max[k].max(self.sensor_pressure_at(k, Sample::End))
     }
 
     /// Force of the fluid on the tank (tank frame) and its moment about the pivot, means over
     /// the last advance [N, N m], for the breadth.
     pub fn force_and_moment(&self) -> (Vec2, f64) {
-        self.load
+        let l = &self.field_loads;
+        (
+            Vec2::new(self.load_component(&l.fx), self.load_component(&l.fz)),
+            self.load_component(&l.moment),
+        )
     }
 
-    fn mean_load(&self) -> (Vec2, f64) {
-        let scale = self.scene.density * self.scene.tank_breadth;
-        let (mut f, mut m) = (Vec2::zeros(), 0.0);
-        for (load, &c) in self.field_loads.iter().zip(&self.mean.field) {
-            f += Vec2::new(load.fx, load.fz) * c;
-            m += load.moment * c;
-        }
-        (f * scale, m * scale)
+    /// One component of `force_and_moment`, `of` its per-field loads (a master reads them one
+    /// at a time).
+    fn load_component(&self, of: &[f64]) -> f64 {
+        self.weighted(Sample::Mean, of) * self.scene.density * self.scene.tank_breadth
     }
 
     /// Free-surface elevation at each gauge \[m\].
@@ -573,6 +697,102 @@ impl ModalTank {
     pub fn modal_state(&self) -> (&[f64], &[f64]) {
         (&self.beta, &self.beta_rate)
     }
+}
+
+/// Advances every mode over one sub-step: `w` = [u0, u1, u2, a0, a1, a2], the forcing's
+/// quadratic fits. With AVX2 (detected at run time) a block of modes is one vector operation.
+fn step_modes(map: &StepMap, w: [f64; 6], beta: &mut [f64], rate: &mut [f64]) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2, which is all that the function's code may use.
+        unsafe { step_modes_avx2(map, w, beta, rate) };
+        return;
+    }
+    step_blocks(map, w, beta, rate);
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn step_modes_avx2(map: &StepMap, w: [f64; 6], beta: &mut [f64], rate: &mut [f64]) {
+    step_blocks(map, w, beta, rate);
+}
+
+#[inline(always)]
+fn step_blocks(map: &StepMap, w: [f64; 6], beta: &mut [f64], rate: &mut [f64]) {
+    // One block: LANES modes from their amplitudes y and rates v.
+    let step = |block: &[[f64; LANES]; 2 * STEP_INPUTS], y: [f64; LANES], v: [f64; LANES]| {
+        let (mut y1, mut v1) = ([0.0; LANES], [0.0; LANES]);
+        for l in 0..LANES {
+            let input = [y[l], v[l], w[0], w[1], w[2], w[3], w[4], w[5]];
+            let (mut b, mut r) = (0.0, 0.0);
+            for j in 0..STEP_INPUTS {
+                b += block[j][l] * input[j];
+                r += block[STEP_INPUTS + j][l] * input[j];
+            }
+            (y1[l], v1[l]) = (b, r);
+        }
+        (y1, v1)
+    };
+    let full = beta.len() / LANES;
+    for ((block, beta), rate) in map
+        .blocks
+        .iter()
+        .zip(beta.chunks_exact_mut(LANES))
+        .zip(rate.chunks_exact_mut(LANES))
+    {
+        let lanes = |s: &[f64]| -> [f64; LANES] { s.try_into().expect("LANES values") };
+        let (y1, v1) = step(block, lanes(beta), lanes(rate));
+        beta.copy_from_slice(&y1);
+        rate.copy_from_slice(&v1);
+    }
+    // The last, partial block (its missing lanes have zero weights).
+    let (beta, rate) = (&mut beta[full * LANES..], &mut rate[full * LANES..]);
+    if !beta.is_empty() {
+        let (mut y, mut v) = ([0.0; LANES], [0.0; LANES]);
+        y[..beta.len()].copy_from_slice(beta);
+        v[..rate.len()].copy_from_slice(rate);
+        let (y1, v1) = step(&map.blocks[full], y, v);
+        let m = beta.len();
+        beta.copy_from_slice(&y1[..m]);
+        rate.copy_from_slice(&v1[..m]);
+    }
+}
+
+impl ModeTable {
+    /// Mode n's pressure coefficient R_n' = beta_n'' / kappa_n under `drivers`, at amplitude
+    /// `beta` and rate `rate`.
+    #[inline]
+    fn modal_coefficient(
+        &self,
+        n: usize,
+        drivers: &[f64; FIXED_FIELDS],
+        beta: f64,
+        rate: f64,
+    ) -> f64 {
+        let forcing = self.by_tilt[n] * -drivers[1] + self.by_rotation[n] * drivers[2];
+        (forcing - self.zs[n] * rate - self.sigma2[n] * beta) * self.inv_kappa[n]
+    }
+}
+
+/// sum of term(i) for i < n, in `LANES` partial sums: one running sum would make every
+/// addition wait for the one before.
+#[inline(always)]
+fn sum_lanes(n: usize, term: impl Fn(usize) -> f64) -> f64 {
+    let mut acc = [0.0; LANES];
+    let full = n - n % LANES;
+    for i in (0..full).step_by(LANES) {
+        for (l, a) in acc.iter_mut().enumerate() {
+            *a += term(i + l);
+        }
+    }
+    for (a, i) in acc.iter_mut().zip(full..n) {
+        *a += term(i);
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3])
+}
+
+fn dot3(a: &[f64], b: &[f64; FIXED_FIELDS]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 fn validate(scene: &SceneConfig, s: &ModalSettings) -> Result<(), SceneError> {
@@ -609,21 +829,29 @@ fn validate(scene: &SceneConfig, s: &ModalSettings) -> Result<(), SceneError> {
 }
 
 /// Magic and version of the modal state bytes.
-const STATE_MAGIC: &[u8; 8] = b"MPSTLIN1";
+const STATE_MAGIC: &[u8; 8] = b"MPSTLIN2";
 
 impl ModalTank {
-    /// Sensor k's pressure for coefficients `c` \[Pa\] (see `sensor_pressures`).
-    fn sensor_pressure_at(&self, k: usize, c: &Coefficients) -> f64 {
+    /// Sensor k's pressure of `sample` \[Pa\].
+    fn sensor_pressure_at(&self, k: usize, sample: Sample) -> f64 {
+        let (drivers, _) = self.drivers_of(sample);
+        self.pressure_from(k, drivers, || self.weighted(sample, &self.sensor_fields[k]))
+    }
+
+    /// Sensor k's pressure \[Pa\]: below the mean surface the linear field, `field`; above it
+    /// (near the waterline, on the roof) the head of the local surface in the effective gravity
+    /// -`drivers[0]`. Never below zero (no tension).
+    fn pressure_from(
+        &self,
+        k: usize,
+        drivers: &[f64; FIXED_FIELDS],
+        field: impl FnOnce() -> f64,
+    ) -> f64 {
         let rho = self.scene.density;
-        if let Some(shape) = &self.sensor_surface_shapes[k] {
-            let head = self.elevation_with(shape) - self.scene.sensors[k].y;
-            return (rho * c.field[0] * head).max(0.0);
-        }
-        let p: f64 = self.sensor_fields[k]
-            .iter()
-            .zip(&c.field)
-            .map(|(a, b)| a * b)
-            .sum();
+        let p = match &self.sensor_surface_shapes[k] {
+            Some(shape) => drivers[0] * (self.elevation_with(shape) - self.scene.sensors[k].y),
+            None => field(),
+        };
         (rho * p).max(0.0)
     }
 
@@ -651,15 +879,22 @@ impl ModalTank {
     /// Every number of the state, in a fixed order.
     fn state_values(&self) -> Vec<f64> {
         let k = &self.kinematics;
-        let cached = self.propagator.as_ref().map_or(0.0, |p| p.0);
-        let mut v = vec![self.time, self.substeps as f64, self.steepness, cached];
+        let cached = self.step_map.as_ref().map_or(0.0, |m| m.h);
+        let mut v = vec![
+            self.time,
+            self.substeps as f64,
+            self.steepness,
+            cached,
+            self.span,
+        ];
         for p in [&k.pose, &k.velocity, &k.acceleration] {
             v.extend([p.x, p.z, p.theta]);
         }
         v.extend(&self.beta);
         v.extend(&self.beta_rate);
-        v.extend(&self.end.field);
-        v.extend(&self.mean.field);
+        v.extend(&self.rate_start);
+        v.extend(self.end_drivers);
+        v.extend(self.mean_drivers);
         v.extend(&self.sensor_max);
         v
     }
@@ -705,14 +940,13 @@ impl ModalTank {
             return Err(bad("non-finite values"));
         }
         let n = self.modes.len();
-        let f = FIXED_FIELDS + n;
         let mut at = 0;
         let mut take = |len: usize| {
             let s = v[at..at + len].to_vec();
             at += len;
             s
         };
-        let head = take(4);
+        let head = take(5);
         let poses = take(9);
         let pose = |i: usize| crate::mps::TankPose::new(poses[i], poses[i + 1], poses[i + 2]);
         self.kinematics = TankKinematics {
@@ -723,16 +957,18 @@ impl ModalTank {
         self.time = head[0];
         self.substeps = head[1] as usize;
         self.steepness = head[2];
-        self.propagator = None;
+        self.span = head[4];
+        self.step_map = None;
         if head[3] > 0.0 {
-            self.build_propagators(head[3]);
+            self.build_step_map(head[3]);
         }
         self.beta = take(n);
         self.beta_rate = take(n);
-        self.end = Coefficients { field: take(f) };
-        self.mean = Coefficients { field: take(f) };
+        self.rate_start = take(n);
+        let drivers = |v: Vec<f64>| [v[0], v[1], v[2]];
+        self.end_drivers = drivers(take(FIXED_FIELDS));
+        self.mean_drivers = drivers(take(FIXED_FIELDS));
         self.sensor_max = take(self.scene.sensors.len());
-        self.load = self.mean_load();
         Ok(())
     }
 }
@@ -772,12 +1008,12 @@ impl TankPhysics for ModalTank {
 
     fn read(&self, q: Quantity) -> f64 {
         match q {
-            Quantity::SensorPressure(k) => self.sensor_pressure_at(k, &self.end),
+            Quantity::SensorPressure(k) => self.sensor_pressure_at(k, Sample::End),
             Quantity::SensorMax(k) => self.sensor_max(k),
-            Quantity::SensorMean(k) => self.sensor_pressure_at(k, &self.mean),
-            Quantity::ForceX => self.load.0.x,
-            Quantity::ForceZ => self.load.0.y,
-            Quantity::Moment => self.load.1,
+            Quantity::SensorMean(k) => self.sensor_pressure_at(k, Sample::Mean),
+            Quantity::ForceX => self.load_component(&self.field_loads.fx),
+            Quantity::ForceZ => self.load_component(&self.field_loads.fz),
+            Quantity::Moment => self.load_component(&self.field_loads.moment),
             Quantity::GaugeElevation(k) => self.elevation_with(&self.gauge_shapes[k]),
             Quantity::Steepness => self.steepness,
             Quantity::Substeps => self.substeps as f64,
@@ -813,9 +1049,8 @@ impl ModalTank {
             self.beta[n] = *b;
             self.beta_rate[n] = *r;
         }
-        self.end = self.coefficients(&self.kinematics.clone());
-        self.mean = self.end.clone();
-        self.load = self.mean_load();
+        let kin = self.kinematics;
+        self.hold(&kin);
     }
 }
 

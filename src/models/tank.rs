@@ -12,7 +12,7 @@ use crate::fmi2::variables::{
     Enumeration, ModelInfo, OspPort, OspPortKind, Unit, VarType, Variable,
 };
 use crate::modal::{self, ModalSettings, ModalTank};
-use crate::mps::kinematics::{TankKinematics, TankPose};
+use crate::mps::kinematics::{HermiteMotion, TankKinematics, TankPose};
 use crate::mps::physics::ParticleTank;
 use crate::mps::scene::default_probes::{self, GAUGE_X_FRACTION, SENSOR_Z_FRACTION};
 use crate::mps::{PressureScheme, SceneConfig, SchemeOptions, Solver, SolverSettings, Vec2};
@@ -534,45 +534,47 @@ impl MpsTank {
         }
     }
 
-    /// Target pose, velocity and acceleration at time `t1` from derivatives or the history.
+    /// Target pose and velocity at time `t1` from derivatives or the history.
     fn target(&self, t0: f64, t1: f64) -> ([f64; 3], [f64; 3]) {
         let h = t1 - t0;
+        // The quadratic (or lower) polynomial through the last samples: the same times for
+        // every coordinate, so its weights are computed once.
+        let mut times = [t0; HISTORY];
+        let mut samples = [self.input; HISTORY];
+        let past = self.history.iter().filter(|(t, _)| *t < t0 - 1e-12);
+        let available = past.clone().count();
+        let kept = available.min(HISTORY - 1);
+        for (slot, (t, x)) in past.skip(available - kept).enumerate() {
+            (times[slot], samples[slot]) = (*t, *x);
+        }
+        (times[kept], samples[kept]) = (t0, self.input);
+        let weights = lagrange_weights(&times[..=kept], t1);
         let mut pos = [0.0; 3];
         let mut vel = [0.0; 3];
         for d in 0..3 {
-            let (x0, derivs) = (self.input[d], self.derivative[d]);
+            let derivs = self.derivative[d];
             if derivs[0].is_some() || derivs[1].is_some() {
                 let (v, a) = (derivs[0].unwrap_or(0.0), derivs[1].unwrap_or(0.0));
-                pos[d] = x0 + v * h + 0.5 * a * h * h;
+                pos[d] = self.input[d] + v * h + 0.5 * a * h * h;
                 vel[d] = v + a * h;
                 continue;
             }
-            // Quadratic (or lower) polynomial through the last samples, evaluated at t1.
-            let pts: Vec<(f64, f64)> = self
-                .history
-                .iter()
-                .map(|(t, x)| (*t, x[d]))
-                .filter(|(t, _)| *t < t0 - 1e-12)
-                .chain(std::iter::once((t0, x0)))
-                .collect();
-            let pts = &pts[pts.len().saturating_sub(HISTORY)..];
-            let (p, dp) = lagrange(pts, t1);
-            pos[d] = p;
-            vel[d] = dp;
+            for (x, (w, dw)) in samples.iter().zip(&weights[..=kept]) {
+                pos[d] += w * x[d];
+                vel[d] += dw * x[d];
+            }
         }
         (pos, vel)
     }
 }
 
-/// Lagrange polynomial through `pts` and its derivative at `t`.
-fn lagrange(pts: &[(f64, f64)], t: f64) -> (f64, f64) {
-    let n = pts.len();
-    let (mut value, mut slope) = (0.0, 0.0);
-    for i in 0..n {
-        let (ti, yi) = pts[i];
-        let mut basis = 1.0;
-        let mut dbasis = 0.0;
-        for (j, &(tj, _)) in pts.iter().enumerate() {
+/// Weights of the Lagrange polynomial through samples at `times` (at most HISTORY), for its
+/// value and its derivative at `t`.
+fn lagrange_weights(times: &[f64], t: f64) -> [(f64, f64); HISTORY] {
+    let mut weights = [(0.0, 0.0); HISTORY];
+    for (i, &ti) in times.iter().enumerate() {
+        let (mut basis, mut dbasis) = (1.0, 0.0);
+        for (j, &tj) in times.iter().enumerate() {
             if j == i {
                 continue;
             }
@@ -580,60 +582,9 @@ fn lagrange(pts: &[(f64, f64)], t: f64) -> (f64, f64) {
             dbasis = dbasis * f + basis / (ti - tj);
             basis *= f;
         }
-        value += yi * basis;
-        slope += yi * dbasis;
+        weights[i] = (basis, dbasis);
     }
-    (value, slope)
-}
-
-/// Cubic Hermite pose from (p0, v0) at t0 to (p1, v1) at t0 + h.
-struct HermiteMotion {
-    t0: f64,
-    h: f64,
-    p0: [f64; 3],
-    v0: [f64; 3],
-    p1: [f64; 3],
-    v1: [f64; 3],
-}
-
-impl crate::mps::TankMotion for HermiteMotion {
-    fn kinematics(&self, t: f64) -> TankKinematics {
-        let h = self.h;
-        let s = ((t - self.t0) / h).clamp(0.0, 1.0);
-        let (s2, s3) = (s * s, s * s * s);
-        let (h00, h10, h01, h11) = (
-            2.0 * s3 - 3.0 * s2 + 1.0,
-            s3 - 2.0 * s2 + s,
-            -2.0 * s3 + 3.0 * s2,
-            s3 - s2,
-        );
-        let (d00, d10, d01, d11) = (
-            6.0 * s2 - 6.0 * s,
-            3.0 * s2 - 4.0 * s + 1.0,
-            -6.0 * s2 + 6.0 * s,
-            3.0 * s2 - 2.0 * s,
-        );
-        let (a00, a10, a01, a11) = (
-            12.0 * s - 6.0,
-            6.0 * s - 4.0,
-            -12.0 * s + 6.0,
-            6.0 * s - 2.0,
-        );
-        let f = |d: usize| {
-            let (p0, v0, p1, v1) = (self.p0[d], self.v0[d] * h, self.p1[d], self.v1[d] * h);
-            (
-                h00 * p0 + h10 * v0 + h01 * p1 + h11 * v1,
-                (d00 * p0 + d10 * v0 + d01 * p1 + d11 * v1) / h,
-                (a00 * p0 + a10 * v0 + a01 * p1 + a11 * v1) / (h * h),
-            )
-        };
-        let (x, z, th) = (f(0), f(1), f(2));
-        TankKinematics {
-            pose: TankPose::new(x.0, z.0, th.0),
-            velocity: TankPose::new(x.1, z.1, th.1),
-            acceleration: TankPose::new(x.2, z.2, th.2),
-        }
-    }
+    weights
 }
 
 impl CoSimModel for MpsTank {

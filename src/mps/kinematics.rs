@@ -159,6 +159,60 @@ impl TankMotion for Harmonic {
     }
 }
 
+/// Cubic Hermite pose from (p0, v0) at t0 to (p1, v1) at t0 + h: how a co-simulation step
+/// interpolates its inputs (C1 across steps).
+pub struct HermiteMotion {
+    pub t0: f64,
+    pub h: f64,
+    /// Pose [x, z, theta] and its rate at the start.
+    pub p0: [f64; 3],
+    pub v0: [f64; 3],
+    /// Pose and rate at the end.
+    pub p1: [f64; 3],
+    pub v1: [f64; 3],
+}
+
+impl TankMotion for HermiteMotion {
+    fn kinematics(&self, t: f64) -> TankKinematics {
+        let h = self.h;
+        let inv_h = 1.0 / h;
+        let s = ((t - self.t0) * inv_h).clamp(0.0, 1.0);
+        let (s2, s3) = (s * s, s * s * s);
+        let (h00, h10, h01, h11) = (
+            2.0 * s3 - 3.0 * s2 + 1.0,
+            s3 - 2.0 * s2 + s,
+            -2.0 * s3 + 3.0 * s2,
+            s3 - s2,
+        );
+        let (d00, d10, d01, d11) = (
+            6.0 * s2 - 6.0 * s,
+            3.0 * s2 - 4.0 * s + 1.0,
+            -6.0 * s2 + 6.0 * s,
+            3.0 * s2 - 2.0 * s,
+        );
+        let (a00, a10, a01, a11) = (
+            12.0 * s - 6.0,
+            6.0 * s - 4.0,
+            -12.0 * s + 6.0,
+            6.0 * s - 2.0,
+        );
+        let f = |d: usize| {
+            let (p0, v0, p1, v1) = (self.p0[d], self.v0[d] * h, self.p1[d], self.v1[d] * h);
+            (
+                h00 * p0 + h10 * v0 + h01 * p1 + h11 * v1,
+                (d00 * p0 + d10 * v0 + d01 * p1 + d11 * v1) * inv_h,
+                (a00 * p0 + a10 * v0 + a01 * p1 + a11 * v1) * (inv_h * inv_h),
+            )
+        };
+        let (x, z, th) = (f(0), f(1), f(2));
+        TankKinematics {
+            pose: TankPose::new(x.0, z.0, th.0),
+            velocity: TankPose::new(x.1, z.1, th.1),
+            acceleration: TankPose::new(x.2, z.2, th.2),
+        }
+    }
+}
+
 /// Half-cosine ramp from 0 (t <= 0) to 1 (t >= duration) and its first two derivatives.
 pub fn smooth_ramp(t: f64, duration: f64) -> (f64, f64, f64) {
     if duration <= 0.0 || t >= duration {
