@@ -71,13 +71,7 @@ fn main() {
             }
             times.push(start.elapsed().as_secs_f64() / simulated);
         }
-        times.sort_by(f64::total_cmp);
-        let median = times[times.len() / 2];
-        println!(
-            "{name:<24} {:>14.1} {:>16.0}   (moment checksum {check:.3e})",
-            median * 1e6,
-            1.0 / median
-        );
+        report(name, times, check);
     }
     model_alone(h, simulated);
 }
@@ -119,12 +113,18 @@ fn model_alone(h: f64, simulated: f64) {
             }
             times.push(start.elapsed().as_secs_f64() / simulated);
         }
-        times.sort_by(f64::total_cmp);
-        let median = times[times.len() / 2];
-        println!(
-            "{name:<24} {:>14.1} {:>16.0}   (moment checksum {check:.3e})",
-            median * 1e6,
-            1.0 / median
-        );
+        report(name, times, check);
     }
+}
+
+/// One line of the table: the median of `times` (wall s per simulated s) and the checksum that
+/// keeps the outputs from being optimised away.
+fn report(name: &str, mut times: Vec<f64>, check: f64) {
+    times.sort_by(f64::total_cmp);
+    let median = times[times.len() / 2];
+    println!(
+        "{name:<24} {:>14.1} {:>16.0}   (moment checksum {check:.3e})",
+        median * 1e6,
+        1.0 / median
+    );
 }
