@@ -1,10 +1,11 @@
 //! The linear modal fidelity's speed as a master sees it: MpsTank.fmu (solver.model = 1) loaded
 //! with the Rust `fmi` crate and stepped at 1 ms through the FMI layer, one fmi2SetReal of the
 //! roll, one fmi2DoStep and one fmi2GetReal of force and moment per step. Prints wall time per
-//! simulated second (median of 5 runs of 20 simulated seconds) for the default tank and the
-//! SPHERIC Test 10 tank (MPS_BENCH_SECONDS sets the simulated time); then the model alone (`modal::ModalTank` stepped from Rust with the
-//! same cubic Hermite input interpolation), so that the FMI layer's share is visible. Run
-//! scripts/build-fmu first.
+//! simulated second (the median over the simulated seconds of 5 runs of 20; MPS_BENCH_SECONDS
+//! sets the simulated time) for the default tank and the SPHERIC Test 10 tank; then the model alone
+//! (`modal::ModalTank` stepped from Rust with the same cubic Hermite input interpolation), so
+//! that the FMI layer's share is visible. The master's input signal is computed before the clock
+//! starts: its sines are the master's time, not the FMU's. Run scripts/build-fmu first.
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
@@ -36,6 +37,11 @@ fn main() {
         .unwrap_or(20.0);
     let h = 1e-3;
     let steps = (simulated / h) as usize;
+    // The master's roll signal, computed before the clock starts: its sine is the master's
+    // time, not the FMU's.
+    let roll: Vec<f64> = (0..steps)
+        .map(|k| 0.02 * (3.0 * k as f64 * h).sin())
+        .collect();
     println!(
         "linear model through the FMI layer (fmi crate), {h} s steps, {simulated} s simulated"
     );
@@ -60,16 +66,13 @@ fn main() {
             tank.set_integer(&[VR_MODEL], &[1]).unwrap();
             Common::exit_initialization_mode(&mut tank).unwrap();
             let mut out = [0.0; 3];
-            let start = Instant::now();
-            for k in 0..steps {
-                let t = k as f64 * h;
-                tank.set_real(&[VR_THETA], &[0.02 * (3.0 * t).sin()])
+            times.extend(per_simulated_second(steps, h, |k| {
+                tank.set_real(&[VR_THETA], std::slice::from_ref(&roll[k]))
                     .unwrap();
-                tank.do_step(t, h, true).unwrap();
+                tank.do_step(k as f64 * h, h, true).unwrap();
                 tank.get_real(&VR_OUT, &mut out).unwrap();
                 check += out[2];
-            }
-            times.push(start.elapsed().as_secs_f64() / simulated);
+            }));
         }
         report(name, times, check);
     }
@@ -80,6 +83,12 @@ fn main() {
 /// as the FMU's Hermite interpolation receives them.
 fn model_alone(h: f64, simulated: f64) {
     let steps = (simulated / h) as usize;
+    let (roll, rate): (Vec<f64>, Vec<f64>) = (1..=steps)
+        .map(|k| {
+            let t = k as f64 * h;
+            (0.02 * (3.0 * t).sin(), 0.06 * (3.0 * t).cos())
+        })
+        .unzip();
     println!("the model alone (modal::ModalTank, no FMI)");
     for (name, (l, ht, d)) in TANKS {
         let scene = SceneConfig {
@@ -96,8 +105,7 @@ fn model_alone(h: f64, simulated: f64) {
         for _ in 0..5 {
             let mut tank = ModalTank::new(scene.clone(), ModalSettings::default()).unwrap();
             tank.place_rigidly(TankKinematics::AT_REST).unwrap();
-            let start = Instant::now();
-            for k in 0..steps {
+            times.extend(per_simulated_second(steps, h, |k| {
                 let (t, t1) = (k as f64 * h, (k + 1) as f64 * h);
                 let now = *tank.kinematics();
                 let motion = HermiteMotion {
@@ -105,16 +113,32 @@ fn model_alone(h: f64, simulated: f64) {
                     h,
                     p0: [now.pose.x, now.pose.z, now.pose.theta],
                     v0: [now.velocity.x, now.velocity.z, now.velocity.theta],
-                    p1: [0.0, 0.0, 0.02 * (3.0 * t1).sin()],
-                    v1: [0.0, 0.0, 0.06 * (3.0 * t1).cos()],
+                    p1: [0.0, 0.0, roll[k]],
+                    v1: [0.0, 0.0, rate[k]],
                 };
                 tank.advance_to(t1, &motion).unwrap();
                 check += tank.force_and_moment().1;
-            }
-            times.push(start.elapsed().as_secs_f64() / simulated);
+            }));
         }
         report(name, times, check);
     }
+}
+
+/// Runs `step(k)` for k < `steps` and returns the wall time of each simulated second (of
+/// 1 / h steps): the median over these shrugs off the moments when a shared machine runs
+/// something else, which a whole run's mean does not.
+fn per_simulated_second(steps: usize, h: f64, mut step: impl FnMut(usize)) -> Vec<f64> {
+    let chunk = ((1.0 / h).round() as usize).max(1);
+    let mut times = Vec::new();
+    let mut start = Instant::now();
+    for k in 0..steps {
+        step(k);
+        if (k + 1) % chunk == 0 {
+            times.push(start.elapsed().as_secs_f64());
+            start = Instant::now();
+        }
+    }
+    times
 }
 
 /// One line of the table: the median of `times` (wall s per simulated s) and the checksum that

@@ -115,61 +115,87 @@ pub struct ModalTank {
     beta: Vec<f64>,
     beta_rate: Vec<f64>,
     /// The drivers at the end of the last advance and their means over it, the modal rates at
-    /// its start and its length (0 when it was empty: the means are then the end's). Outputs
-    /// are formed from these when read, so a step pays only for what the master reads.
+    /// its start and its length (0 when it was empty: the means are then the end's). Sensor
+    /// and gauge outputs are formed from these when read, so a step pays only for those the
+    /// master reads.
     end_drivers: [f64; FIXED_FIELDS],
     mean_drivers: [f64; FIXED_FIELDS],
     rate_start: Vec<f64>,
     span: f64,
+    /// Derived from the above by `refresh_means`: the modes' pressure coefficients averaged
+    /// over the last advance, and its force and moment [fx, fz, moment], which a master reads
+    /// every step.
+    mean_coefficients: Vec<f64>,
+    loads: [f64; 3],
     /// Largest sensor pressures at the sub-step ends before the last (f64::MIN when the
     /// advance was one sub-step): with the end's, the maximum over the advance.
     sensor_max: Vec<f64>,
     /// Per mode, the constants of its update.
     table: ModeTable,
+    /// Derived from the scene: the longest sub-step (see `SUBSTEPS_PER_PERIOD`) and the run-up
+    /// steepness per metre of run-up ([`run_up_steepness`]).
+    longest_substep: f64,
+    steepness_scale: f64,
     substeps: usize,
     steepness: f64,
     /// The sub-step update, cached for the last sub-step length (its length is state: see
     /// `ensure_step_map`).
     step_map: Option<StepMap>,
-    /// Not state: the motion's samples of the advance in progress, kept for their capacity, and
-    /// the rotation of the last sample, which the next advance starts from.
+    /// Not state: the motion's samples of the advance in progress, kept for their capacity.
     samples: Vec<(f64, TankKinematics)>,
-    rotation: Option<Rotation>,
 }
 
 /// sin and cos of a roll angle.
 #[derive(Clone, Copy, Debug)]
 struct Rotation {
-    theta: f64,
     sin: f64,
     cos: f64,
 }
 
 impl Rotation {
+    /// Up to a quarter turn (every roll the linear model is meant for) from the Taylor series
+    /// to the 17th and 16th power, whose first omitted terms are below 1e-17 there, summed by
+    /// Estrin's scheme (a short chain of dependent operations): a few multiplications where
+    /// libm's range reduction costs a step's worth of time. Beyond, libm.
+    #[inline]
     fn of(theta: f64) -> Self {
-        let (sin, cos) = theta.sin_cos();
-        Self { theta, sin, cos }
-    }
-
-    /// The rotation of `theta` from this one by the angle-sum formulas, the small turn's sine
-    /// and cosine from their series (below 0.05 rad the first omitted terms are under 1e-19
-    /// relative): a step's midpoint without a libm call.
-    fn turned_to(self, theta: f64) -> Self {
-        let d = theta - self.theta;
-        if d.abs() > 0.05 {
-            return Self::of(theta);
+        if theta.abs() > std::f64::consts::FRAC_PI_4 {
+            let (sin, cos) = theta.sin_cos();
+            return Self { sin, cos };
         }
-        let d2 = d * d;
-        // Horner in d^2 with the factorials' ratios as products (no division on this path).
-        let series = |c: [f64; 4]| {
-            1.0 - d2 * c[0] * (1.0 - d2 * c[1] * (1.0 - d2 * c[2] * (1.0 - d2 * c[3])))
+        /// (-1)^k / (2k + 1)! and (-1)^k / (2k)!.
+        const SIN: [f64; 9] = [
+            1.0,
+            -1.0 / 6.0,
+            1.0 / 120.0,
+            -1.0 / 5040.0,
+            1.0 / 362880.0,
+            -1.0 / 39916800.0,
+            1.0 / 6227020800.0,
+            -1.0 / 1307674368000.0,
+            1.0 / 355687428096000.0,
+        ];
+        const COS: [f64; 9] = [
+            1.0,
+            -1.0 / 2.0,
+            1.0 / 24.0,
+            -1.0 / 720.0,
+            1.0 / 40320.0,
+            -1.0 / 3628800.0,
+            1.0 / 479001600.0,
+            -1.0 / 87178291200.0,
+            1.0 / 20922789888000.0,
+        ];
+        let y = theta * theta;
+        let (y2, y4) = (y * y, y * y * (y * y));
+        let y8 = y4 * y4;
+        let estrin = |c: &[f64; 9]| {
+            let pair = |k: usize| c[k] + c[k + 1] * y;
+            (pair(0) + pair(2) * y2) + (pair(4) + pair(6) * y2) * y4 + c[8] * y8
         };
-        let sd = d * series([1.0 / 6.0, 1.0 / 20.0, 1.0 / 42.0, 1.0 / 72.0]);
-        let cd = series([1.0 / 2.0, 1.0 / 12.0, 1.0 / 30.0, 1.0 / 56.0]);
         Self {
-            theta,
-            sin: self.sin * cd + self.cos * sd,
-            cos: self.cos * cd - self.sin * sd,
+            sin: theta * estrin(&SIN),
+            cos: estrin(&COS),
         }
     }
 }
@@ -220,6 +246,8 @@ const LANES: usize = 4;
 #[derive(Clone, Debug)]
 struct StepMap {
     h: f64,
+    /// Whether the CPU has AVX2 (see `step_modes`).
+    avx2: bool,
     blocks: Vec<[[f64; LANES]; 2 * STEP_INPUTS]>,
 }
 
@@ -296,6 +324,7 @@ impl ModalTank {
             inv_kappa: modes.iter().map(|m| 1.0 / m.kappa).collect(),
         };
         let n = modes.len();
+        let longest_substep = 2.0 * std::f64::consts::PI / (modes[0].sigma * SUBSTEPS_PER_PERIOD);
         let mut tank = Self {
             gauge_shapes,
             sensor_surface_shapes,
@@ -311,13 +340,16 @@ impl ModalTank {
             mean_drivers: [0.0; FIXED_FIELDS],
             rate_start: vec![0.0; n],
             span: 0.0,
+            mean_coefficients: vec![0.0; n],
+            loads: [0.0; 3],
             sensor_max: vec![f64::MIN; scene.sensors.len()],
             table,
+            longest_substep,
+            steepness_scale: run_up_steepness(1.0, 0.0, basin.length, basin.depth),
             substeps: 0,
             steepness: 0.0,
             step_map: None,
             samples: Vec::new(),
-            rotation: None,
             modes,
             scene,
             settings,
@@ -374,40 +406,28 @@ impl ModalTank {
 
     /// Outputs of an empty advance at kinematics `kin`: the means are the end's.
     fn hold(&mut self, kin: &TankKinematics) {
-        self.end_drivers = self.drivers(kin, Rotation::of(kin.pose.theta));
+        self.end_drivers = self.drivers(kin);
         self.mean_drivers = self.end_drivers;
         self.rate_start.copy_from_slice(&self.beta_rate);
         self.span = 0.0;
+        self.refresh_means();
     }
 
     /// -g_eff,x: what drives the modes through the tilt, ~ a_x + g theta.
     fn tilt_forcing(&self, kin: &TankKinematics) -> f64 {
-        -self.drivers(kin, Rotation::of(kin.pose.theta))[1]
+        -self.drivers(kin)[1]
     }
 
-    /// The fixed fields' coefficients under `kin`, whose roll angle is `rot`:
-    /// [-g_eff,z, g_eff,x, theta''], g_eff the gravity less the pivot's acceleration in the
-    /// tank frame.
-    fn drivers(&self, kin: &TankKinematics, rot: Rotation) -> [f64; FIXED_FIELDS] {
+    /// The fixed fields' coefficients under `kin`: [-g_eff,z, g_eff,x, theta''], g_eff the
+    /// gravity less the pivot's acceleration in the tank frame.
+    fn drivers(&self, kin: &TankKinematics) -> [f64; FIXED_FIELDS] {
+        let rot = Rotation::of(kin.pose.theta);
         let (ax, az) = (
             -kin.acceleration.x,
             -self.scene.gravity - kin.acceleration.z,
         );
         let g = Vec2::new(rot.cos * ax + rot.sin * az, -rot.sin * ax + rot.cos * az);
         [-g.y, g.x, kin.acceleration.theta]
-    }
-
-    /// The rotation of `theta`, reusing the last sample's when the angle is the same (an
-    /// advance starts where the last one ended): one sine and cosine fewer per step.
-    fn rotation(&mut self, theta: f64) -> Rotation {
-        match self.rotation {
-            Some(r) if r.theta.to_bits() == theta.to_bits() => r,
-            _ => {
-                let r = Rotation::of(theta);
-                self.rotation = Some(r);
-                r
-            }
-        }
     }
 
     /// Advances to exactly `t_end` under `motion`.
@@ -425,23 +445,33 @@ impl ModalTank {
             self.span = 0.0;
             self.sensor_max.iter_mut().for_each(|m| *m = f64::MIN);
             self.substeps = 0;
-            self.steepness = self.steepness_of(&self.beta);
+            self.steepness = self.run_up_of(&self.beta) * self.steepness_scale;
+            self.refresh_means();
             return Ok(());
         }
-        let longest = 2.0 * std::f64::consts::PI / (self.modes[0].sigma * SUBSTEPS_PER_PERIOD);
-        let pieces = (span / longest).ceil().max(1.0) as usize;
-        let dt = span / pieces as f64;
+        let pieces = if span <= self.longest_substep {
+            1
+        } else {
+            (span / self.longest_substep).ceil() as usize
+        };
+        let dt = if pieces == 1 {
+            span
+        } else {
+            span / pieces as f64
+        };
         // Every sample of the motion first (start, then middle and end of each sub-step): a
         // motion that is not finite anywhere in the step leaves the state as it was.
         let mut samples = std::mem::take(&mut self.samples);
         samples.clear();
         let mut t = self.time;
-        samples.push((t, motion.kinematics(t)));
         for piece in 0..pieces {
             let t1 = if piece + 1 == pieces { t_end } else { t + dt };
-            let tm = 0.5 * (t + t1);
-            samples.push((tm, motion.kinematics(tm)));
-            samples.push((t1, motion.kinematics(t1)));
+            let [k0, km, k1] = motion.start_middle_end(t, t1);
+            if piece == 0 {
+                samples.push((t, k0));
+            }
+            samples.push((0.5 * (t + t1), km));
+            samples.push((t1, k1));
             t = t1;
         }
         if let Some((time, _)) = samples.iter().find(|(_, k)| !k.is_finite()) {
@@ -454,18 +484,14 @@ impl ModalTank {
         self.rate_start.copy_from_slice(&self.beta_rate);
         let mut sum = [0.0; FIXED_FIELDS];
         self.sensor_max.iter_mut().for_each(|m| *m = f64::MIN);
-        let mut steepness = 0.0f64;
-        let kin0 = samples[0].1;
-        let mut rot0 = self.rotation(kin0.pose.theta);
-        let mut d0 = self.drivers(&kin0, rot0);
+        let mut run_up = 0.0f64;
+        let mut d0 = self.drivers(&samples[0].1);
         for piece in 0..pieces {
             let kin_m = samples[2 * piece + 1].1;
             let (t1, kin1) = samples[2 * piece + 2];
             let h = t1 - samples[2 * piece].0;
-            let dm = self.drivers(&kin_m, rot0.turned_to(kin_m.pose.theta));
-            let rot1 = self.rotation(kin1.pose.theta);
-            let d1 = self.drivers(&kin1, rot1);
-            rot0 = rot1;
+            let dm = self.drivers(&kin_m);
+            let d1 = self.drivers(&kin1);
             // The modes are driven by the tilt (-g_eff,x) and the angular acceleration, each
             // fitted by a quadratic in s = time since the sub-step's start.
             let inv_h = 1.0 / h;
@@ -476,7 +502,7 @@ impl ModalTank {
             };
             let (u0, u1, u2) = quad(-d0[1], -dm[1], -d1[1]);
             let (a0, a1, a2) = quad(d0[2], dm[2], d1[2]);
-            self.ensure_step_map(h);
+            self.ensure_step_map(h, t1);
             let map = self.step_map.as_ref().expect("step map for h");
             step_modes(
                 map,
@@ -487,10 +513,10 @@ impl ModalTank {
             // Time integrals of the fixed fields' coefficients (Simpson: exact for the cubic
             // Hermite motion's angular acceleration and very nearly so for the rest).
             for j in 0..FIXED_FIELDS {
-                sum[j] += h / 6.0 * (d0[j] + 4.0 * dm[j] + d1[j]);
+                sum[j] += h * (1.0 / 6.0) * (d0[j] + 4.0 * dm[j] + d1[j]);
             }
             d0 = d1;
-            steepness = steepness.max(self.steepness_of(&self.beta));
+            run_up = run_up.max(self.run_up_of(&self.beta));
             if piece + 1 < pieces {
                 for k in 0..self.sensor_max.len() {
                     let p = self
@@ -500,22 +526,27 @@ impl ModalTank {
             }
         }
         self.end_drivers = d0;
-        self.mean_drivers = sum.map(|s| s / span);
+        let inv_span = 1.0 / span;
+        self.mean_drivers = sum.map(|s| s * inv_span);
         self.span = span;
         self.time = t_end;
         self.kinematics = samples[2 * pieces].1;
         self.samples = samples;
         self.substeps = pieces;
-        self.steepness = steepness;
+        self.steepness = run_up * self.steepness_scale;
+        self.refresh_means();
         Ok(())
     }
 
     /// Builds the sub-step map for sub-steps of length `h` unless the cached one is for a
-    /// length within a relative 1e-9 of it: a master's steps t_(k+1) - t_k differ in their
-    /// last bits, and one build per step size instead of per step is most of the model's
-    /// speed. The cached length is part of the state, so a restored run continues bit for bit.
-    fn ensure_step_map(&mut self, h: f64) {
-        if matches!(&self.step_map, Some(map) if (map.h - h).abs() <= 1e-9 * h) {
+    /// length within a relative 1e-9 of it or within the rounding of the times it is the
+    /// difference of (a few ulps of `t`): a master's steps t_(k+1) - t_k differ in their last
+    /// bits, by more than 1e-9 h after an hour of 1 ms steps, and one build per step size
+    /// instead of per step is most of the model's speed. The cached length is part of the
+    /// state, so a restored run continues bit for bit.
+    fn ensure_step_map(&mut self, h: f64, t: f64) {
+        let tolerance = (1e-9 * h).max(8.0 * f64::EPSILON * t.abs());
+        if matches!(&self.step_map, Some(map) if (map.h - h).abs() <= tolerance) {
             return;
         }
         self.build_step_map(h);
@@ -525,6 +556,10 @@ impl ModalTank {
         let n = self.modes.len();
         let mut map = StepMap {
             h,
+            #[cfg(target_arch = "x86_64")]
+            avx2: std::arch::is_x86_feature_detected!("avx2"),
+            #[cfg(not(target_arch = "x86_64"))]
+            avx2: false,
             blocks: vec![[[0.0; LANES]; 2 * STEP_INPUTS]; n.div_ceil(LANES)],
         };
         let t = &self.table;
@@ -583,14 +618,32 @@ impl ModalTank {
             return self.weighted_at(drivers, w);
         }
         let (fixed, modal) = w.split_at(FIXED_FIELDS);
-        let n = self.beta.len();
-        let (rate, start, ik) = (
-            &self.beta_rate[..n],
-            &self.rate_start[..n],
-            &self.table.inv_kappa[..n],
-        );
-        let acc = sum_lanes(n, |i| modal[i] * (rate[i] - start[i]) * ik[i]);
-        dot3(fixed, drivers) + acc / self.span
+        dot3(fixed, drivers) + dot(modal, &self.mean_coefficients)
+    }
+
+    /// Sets what the outputs of the last advance are read from: the modes' mean pressure
+    /// coefficients (the mean of R_n' = beta_n'' / kappa_n over the advance is its rate's
+    /// change over the span) and the force and moment, which a master reads every step.
+    fn refresh_means(&mut self) {
+        let t = &self.table;
+        let modes = self
+            .beta_rate
+            .iter()
+            .zip(&self.rate_start)
+            .zip(&t.inv_kappa);
+        if self.span > 0.0 {
+            let inv_span = 1.0 / self.span;
+            for (c, ((r, s), k)) in self.mean_coefficients.iter_mut().zip(modes) {
+                *c = (r - s) * k * inv_span;
+            }
+        } else {
+            for (n, c) in self.mean_coefficients.iter_mut().enumerate() {
+                *c = t.modal_coefficient(n, &self.end_drivers, self.beta[n], self.beta_rate[n]);
+            }
+        }
+        let scale = self.scene.density * self.scene.tank_breadth;
+        let l = &self.field_loads;
+        self.loads = [&l.fx, &l.fz, &l.moment].map(|of| self.weighted(Sample::Mean, of) * scale);
     }
 
     /// As `weighted`, for the present modal state under `drivers`.
@@ -631,14 +684,27 @@ impl ModalTank {
                 .sum::<f64>()
     }
 
-    /// How far the surface is outside the linear range ([`run_up_steepness`]) for modal
-    /// amplitudes `beta`.
-    fn steepness_of(&self, beta: &[f64]) -> f64 {
-        // At the end walls every mode stands at +-beta_n: cos(0) = 1, cos(n pi) = (-1)^n.
-        let (left, right) = beta.iter().enumerate().fold((0.0, 0.0), |(l, r), (n, b)| {
-            (l + b, if n % 2 == 0 { r - b } else { r + b })
-        });
-        run_up_steepness(left, right, self.basin.length, self.basin.depth)
+    /// The larger run-up at the end walls for modal amplitudes `beta`; times
+    /// `steepness_scale`, how far the surface is outside the linear range
+    /// ([`run_up_steepness`]).
+    fn run_up_of(&self, beta: &[f64]) -> f64 {
+        // At the end walls every mode stands at +-beta_n: cos(0) = 1, cos(n pi) = (-1)^n. The
+        // even and the odd modes are summed apart, two running sums each.
+        let (mut even, mut odd) = ([0.0; 2], [0.0; 2]);
+        let mut quads = beta.chunks_exact(4);
+        for q in &mut quads {
+            (even[0], odd[0], even[1], odd[1]) =
+                (even[0] + q[0], odd[0] + q[1], even[1] + q[2], odd[1] + q[3]);
+        }
+        for (n, b) in quads.remainder().iter().enumerate() {
+            if n % 2 == 0 {
+                even[0] += b;
+            } else {
+                odd[0] += b;
+            }
+        }
+        let (even, odd) = (even[0] + even[1], odd[0] + odd[1]);
+        (even + odd).abs().max((odd - even).abs())
     }
 
     /// Largest run-up steepness over the last advance (see [`STEEPNESS_LIMIT`]).
@@ -672,17 +738,8 @@ impl ModalTank {
     /// Force of the fluid on the tank (tank frame) and its moment about the pivot, means over
     /// the last advance [N, N m], for the breadth.
     pub fn force_and_moment(&self) -> (Vec2, f64) {
-        let l = &self.field_loads;
-        (
-            Vec2::new(self.load_component(&l.fx), self.load_component(&l.fz)),
-            self.load_component(&l.moment),
-        )
-    }
-
-    /// One component of `force_and_moment`, `of` its per-field loads (a master reads them one
-    /// at a time).
-    fn load_component(&self, of: &[f64]) -> f64 {
-        self.weighted(Sample::Mean, of) * self.scene.density * self.scene.tank_breadth
+        let [fx, fz, moment] = self.loads;
+        (Vec2::new(fx, fz), moment)
     }
 
     /// Free-surface elevation at each gauge \[m\].
@@ -700,39 +757,16 @@ impl ModalTank {
 }
 
 /// Advances every mode over one sub-step: `w` = [u0, u1, u2, a0, a1, a2], the forcing's
-/// quadratic fits. With AVX2 (detected at run time) a block of modes is one vector operation.
+/// quadratic fits. With AVX2 (detected when the step map is built) a block of modes is one
+/// vector register; both paths add the same products in the same order, so they agree to the
+/// bit.
 fn step_modes(map: &StepMap, w: [f64; 6], beta: &mut [f64], rate: &mut [f64]) {
     #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the CPU has AVX2, which is all that the function's code may use.
+    if map.avx2 {
+        // SAFETY: `avx2` is set only where the CPU has AVX2.
         unsafe { step_modes_avx2(map, w, beta, rate) };
         return;
     }
-    step_blocks(map, w, beta, rate);
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-fn step_modes_avx2(map: &StepMap, w: [f64; 6], beta: &mut [f64], rate: &mut [f64]) {
-    step_blocks(map, w, beta, rate);
-}
-
-#[inline(always)]
-fn step_blocks(map: &StepMap, w: [f64; 6], beta: &mut [f64], rate: &mut [f64]) {
-    // One block: LANES modes from their amplitudes y and rates v.
-    let step = |block: &[[f64; LANES]; 2 * STEP_INPUTS], y: [f64; LANES], v: [f64; LANES]| {
-        let (mut y1, mut v1) = ([0.0; LANES], [0.0; LANES]);
-        for l in 0..LANES {
-            let input = [y[l], v[l], w[0], w[1], w[2], w[3], w[4], w[5]];
-            let (mut b, mut r) = (0.0, 0.0);
-            for j in 0..STEP_INPUTS {
-                b += block[j][l] * input[j];
-                r += block[STEP_INPUTS + j][l] * input[j];
-            }
-            (y1[l], v1[l]) = (b, r);
-        }
-        (y1, v1)
-    };
     let full = beta.len() / LANES;
     for ((block, beta), rate) in map
         .blocks
@@ -741,21 +775,83 @@ fn step_blocks(map: &StepMap, w: [f64; 6], beta: &mut [f64], rate: &mut [f64]) {
         .zip(rate.chunks_exact_mut(LANES))
     {
         let lanes = |s: &[f64]| -> [f64; LANES] { s.try_into().expect("LANES values") };
-        let (y1, v1) = step(block, lanes(beta), lanes(rate));
+        let (y1, v1) = step_block(block, w, lanes(beta), lanes(rate));
         beta.copy_from_slice(&y1);
         rate.copy_from_slice(&v1);
     }
-    // The last, partial block (its missing lanes have zero weights).
-    let (beta, rate) = (&mut beta[full * LANES..], &mut rate[full * LANES..]);
-    if !beta.is_empty() {
-        let (mut y, mut v) = ([0.0; LANES], [0.0; LANES]);
-        y[..beta.len()].copy_from_slice(beta);
-        v[..rate.len()].copy_from_slice(rate);
-        let (y1, v1) = step(&map.blocks[full], y, v);
-        let m = beta.len();
-        beta.copy_from_slice(&y1[..m]);
-        rate.copy_from_slice(&v1[..m]);
+    step_partial_block(map, w, &mut beta[full * LANES..], &mut rate[full * LANES..]);
+}
+
+/// The modes past the last whole block (their missing lanes have zero weights).
+fn step_partial_block(map: &StepMap, w: [f64; 6], beta: &mut [f64], rate: &mut [f64]) {
+    if beta.is_empty() {
+        return;
     }
+    let (mut y, mut v) = ([0.0; LANES], [0.0; LANES]);
+    y[..beta.len()].copy_from_slice(beta);
+    v[..rate.len()].copy_from_slice(rate);
+    let (y1, v1) = step_block(&map.blocks[map.blocks.len() - 1], w, y, v);
+    let m = beta.len();
+    beta.copy_from_slice(&y1[..m]);
+    rate.copy_from_slice(&v1[..m]);
+}
+
+/// One block: `LANES` modes from their amplitudes y and rates v, input by input across the
+/// lanes: the amplitudes, the rates, then the forcing's coefficients.
+fn step_block(
+    block: &[[f64; LANES]; 2 * STEP_INPUTS],
+    w: [f64; 6],
+    y: [f64; LANES],
+    v: [f64; LANES],
+) -> ([f64; LANES], [f64; LANES]) {
+    let mut y1 = std::array::from_fn(|l| block[0][l] * y[l]);
+    let mut v1 = std::array::from_fn(|l| block[STEP_INPUTS][l] * y[l]);
+    let mut add = |j: usize, x: [f64; LANES]| {
+        for l in 0..LANES {
+            y1[l] += block[j][l] * x[l];
+            v1[l] += block[STEP_INPUTS + j][l] * x[l];
+        }
+    };
+    add(1, v);
+    for (j, &c) in w.iter().enumerate() {
+        add(2 + j, [c; LANES]);
+    }
+    (y1, v1)
+}
+
+/// `step_modes` with one AVX2 register per block's amplitudes and one per its rates
+/// (multiplies and adds, not fused, to agree with the portable path).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn step_modes_avx2(map: &StepMap, w: [f64; 6], beta: &mut [f64], rate: &mut [f64]) {
+    use std::arch::x86_64::{
+        __m256d, _mm256_add_pd, _mm256_loadu_pd, _mm256_mul_pd, _mm256_set1_pd, _mm256_storeu_pd,
+    };
+    let forcing = w.map(|c| _mm256_set1_pd(c));
+    let full = beta.len() / LANES;
+    for (b, block) in map.blocks[..full].iter().enumerate() {
+        let at = b * LANES;
+        // SAFETY: rows are LANES f64 each; at + LANES <= beta.len() == rate.len().
+        unsafe {
+            let row = |j: usize| _mm256_loadu_pd(block[j].as_ptr());
+            let (y, v) = (
+                _mm256_loadu_pd(beta.as_ptr().add(at)),
+                _mm256_loadu_pd(rate.as_ptr().add(at)),
+            );
+            let combine = |first: usize| -> __m256d {
+                let mut acc = _mm256_mul_pd(row(first), y);
+                acc = _mm256_add_pd(acc, _mm256_mul_pd(row(first + 1), v));
+                for (j, &f) in forcing.iter().enumerate() {
+                    acc = _mm256_add_pd(acc, _mm256_mul_pd(row(first + 2 + j), f));
+                }
+                acc
+            };
+            let (y1, v1) = (combine(0), combine(STEP_INPUTS));
+            _mm256_storeu_pd(beta.as_mut_ptr().add(at), y1);
+            _mm256_storeu_pd(rate.as_mut_ptr().add(at), v1);
+        }
+    }
+    step_partial_block(map, w, &mut beta[full * LANES..], &mut rate[full * LANES..]);
 }
 
 impl ModeTable {
@@ -789,6 +885,25 @@ fn sum_lanes(n: usize, term: impl Fn(usize) -> f64) -> f64 {
         *a += term(i);
     }
     (acc[0] + acc[1]) + (acc[2] + acc[3])
+}
+
+/// sum of a_i b_i in `LANES` partial sums over whole chunks (no bounds checks, one vector
+/// operation each) and the remainder.
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let (ca, cb) = (a.chunks_exact(LANES), b.chunks_exact(LANES));
+    let tail: f64 = ca
+        .remainder()
+        .iter()
+        .zip(cb.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
+    let mut acc = [0.0; LANES];
+    for (x, y) in ca.zip(cb) {
+        for l in 0..LANES {
+            acc[l] += x[l] * y[l];
+        }
+    }
+    ((acc[0] + acc[1]) + (acc[2] + acc[3])) + tail
 }
 
 fn dot3(a: &[f64], b: &[f64; FIXED_FIELDS]) -> f64 {
@@ -969,6 +1084,7 @@ impl ModalTank {
         self.end_drivers = drivers(take(FIXED_FIELDS));
         self.mean_drivers = drivers(take(FIXED_FIELDS));
         self.sensor_max = take(self.scene.sensors.len());
+        self.refresh_means();
         Ok(())
     }
 }
@@ -1011,9 +1127,9 @@ impl TankPhysics for ModalTank {
             Quantity::SensorPressure(k) => self.sensor_pressure_at(k, Sample::End),
             Quantity::SensorMax(k) => self.sensor_max(k),
             Quantity::SensorMean(k) => self.sensor_pressure_at(k, Sample::Mean),
-            Quantity::ForceX => self.load_component(&self.field_loads.fx),
-            Quantity::ForceZ => self.load_component(&self.field_loads.fz),
-            Quantity::Moment => self.load_component(&self.field_loads.moment),
+            Quantity::ForceX => self.loads[0],
+            Quantity::ForceZ => self.loads[1],
+            Quantity::Moment => self.loads[2],
             Quantity::GaugeElevation(k) => self.elevation_with(&self.gauge_shapes[k]),
             Quantity::Steepness => self.steepness,
             Quantity::Substeps => self.substeps as f64,
@@ -1241,6 +1357,16 @@ mod tests {
         let mut other = tank(0.9, 0.3, Vec2::new(0.45, 0.0), None);
         assert!(other.restore_bytes(&bytes).is_err());
         assert!(b.restore_bytes(&bytes[..bytes.len() - 3]).is_err());
+    }
+
+    #[test]
+    fn roll_sine_and_cosine_agree_with_libm() {
+        for k in -400..=400 {
+            let theta = k as f64 * 0.0025 + 1e-7;
+            let (r, (sin, cos)) = (Rotation::of(theta), theta.sin_cos());
+            assert!((r.sin - sin).abs() <= 2.0 * f64::EPSILON * sin.abs().max(1e-300));
+            assert!((r.cos - cos).abs() <= 2.0 * f64::EPSILON);
+        }
     }
 
     #[test]

@@ -573,22 +573,29 @@ impl MpsTank {
 fn lagrange_weights(times: &[f64], t: f64) -> [(f64, f64); HISTORY] {
     let mut weights = [(0.0, 0.0); HISTORY];
     for (i, &ti) in times.iter().enumerate() {
-        let (mut basis, mut dbasis) = (1.0, 0.0);
+        // prod_(j != i) (t - t_j) and its derivative by the product rule, over the one
+        // denominator prod_(j != i) (t_i - t_j): a division per sample, not per pair.
+        let (mut num, mut dnum, mut den) = (1.0, 0.0, 1.0);
         for (j, &tj) in times.iter().enumerate() {
-            if j == i {
-                continue;
+            if j != i {
+                dnum = dnum * (t - tj) + num;
+                num *= t - tj;
+                den *= ti - tj;
             }
-            let f = (t - tj) / (ti - tj);
-            dbasis = dbasis * f + basis / (ti - tj);
-            basis *= f;
         }
-        weights[i] = (basis, dbasis);
+        let inv = 1.0 / den;
+        weights[i] = (num * inv, dnum * inv);
     }
     weights
 }
 
 impl CoSimModel for MpsTank {
     fn get_real(&self, vr: u32) -> f64 {
+        // Every value reference from the sensors' outputs on is an output: the reads a master
+        // makes every step skip the parameters' comparisons.
+        if vr >= VR_SENSOR_OUT {
+            return self.output(vr);
+        }
         let sc = &self.scene;
         match vr {
             VR_TANK_LENGTH => sc.tank_length,
@@ -620,11 +627,19 @@ impl CoSimModel for MpsTank {
                 sc.sensor_sizes[(r - VR_SENSOR_SIZE) as usize]
             }
             r if (VR_MOTION..VR_MOTION + 3).contains(&r) => self.input[(r - VR_MOTION) as usize],
-            _ => self.output(vr),
+            _ => 0.0,
         }
     }
 
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
+        // The inputs first: a master sets them every step.
+        if (VR_MOTION..VR_MOTION + 3).contains(&vr) {
+            let d = (vr - VR_MOTION) as usize;
+            self.input[d] = value;
+            // A new value without derivatives in the same instant: extrapolate.
+            self.derivative[d] = [None; 2];
+            return Ok(());
+        }
         let sc = &mut self.scene;
         match vr {
             VR_TANK_LENGTH => sc.tank_length = value,
@@ -662,12 +677,6 @@ impl CoSimModel for MpsTank {
             }
             r if (VR_SENSOR_SIZE..VR_SENSOR_SIZE + N_SENSORS as u32).contains(&r) => {
                 sc.sensor_sizes[(r - VR_SENSOR_SIZE) as usize] = value
-            }
-            r if (VR_MOTION..VR_MOTION + 3).contains(&r) => {
-                let d = (r - VR_MOTION) as usize;
-                self.input[d] = value;
-                // A new value without derivatives in the same instant: extrapolate.
-                self.derivative[d] = [None; 2];
             }
             _ => return Err(format!("value reference {vr} cannot be set")),
         }

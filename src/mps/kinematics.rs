@@ -113,6 +113,16 @@ impl TankKinematics {
 /// polynomial), so that walls move smoothly within a step.
 pub trait TankMotion: Sync {
     fn kinematics(&self, t: f64) -> TankKinematics;
+
+    /// The kinematics at the start, the middle and the end of `[t0, t1]`, what a step of the
+    /// linear model samples; a motion may give them more cheaply than three `kinematics` calls.
+    fn start_middle_end(&self, t0: f64, t1: f64) -> [TankKinematics; 3] {
+        [
+            self.kinematics(t0),
+            self.kinematics(0.5 * (t0 + t1)),
+            self.kinematics(t1),
+        ]
+    }
 }
 
 /// The tank never moves.
@@ -211,6 +221,42 @@ impl TankMotion for HermiteMotion {
             acceleration: TankPose::new(x.2, z.2, th.2),
         }
     }
+
+    /// Over the whole interval (its ends to 1e-9 of its length: a master's times differ in
+    /// their last bits), the cubic's closed forms at s = 0, 1/2 and 1, one division instead of
+    /// three Hermite evaluations; a part of it falls back to `kinematics`.
+    fn start_middle_end(&self, t0: f64, t1: f64) -> [TankKinematics; 3] {
+        let near = |a: f64, b: f64| (a - b).abs() <= 1e-9 * self.h;
+        if !near(t0, self.t0) || !near(t1, self.t0 + self.h) {
+            return [
+                self.kinematics(t0),
+                self.kinematics(0.5 * (t0 + t1)),
+                self.kinematics(t1),
+            ];
+        }
+        let inv_h = 1.0 / self.h;
+        // Per coordinate, [position, rate, acceleration] at the start, the middle and the end.
+        let coordinate = |d: usize| {
+            let (p0, v0, p1, v1) = (self.p0[d], self.v0[d], self.p1[d], self.v1[d]);
+            let slope = (p1 - p0) * inv_h;
+            [
+                [p0, v0, (6.0 * slope - 4.0 * v0 - 2.0 * v1) * inv_h],
+                [
+                    0.5 * (p0 + p1) + 0.125 * self.h * (v0 - v1),
+                    1.5 * slope - 0.25 * (v0 + v1),
+                    (v1 - v0) * inv_h,
+                ],
+                [p1, v1, (-6.0 * slope + 2.0 * v0 + 4.0 * v1) * inv_h],
+            ]
+        };
+        let c = [coordinate(0), coordinate(1), coordinate(2)];
+        let at = |i: usize, q: usize| TankPose::new(c[0][i][q], c[1][i][q], c[2][i][q]);
+        std::array::from_fn(|i| TankKinematics {
+            pose: at(i, 0),
+            velocity: at(i, 1),
+            acceleration: at(i, 2),
+        })
+    }
 }
 
 /// Half-cosine ramp from 0 (t <= 0) to 1 (t >= duration) and its first two derivatives.
@@ -295,5 +341,36 @@ mod tests {
             assert!((dv - k.velocity.theta).abs() < 1e-6);
             assert!((da - k.acceleration.theta).abs() < 1e-5);
         }
+    }
+
+    #[test]
+    fn hermite_closed_forms_match_its_evaluation() {
+        let m = HermiteMotion {
+            t0: 0.25,
+            h: 1e-3,
+            p0: [0.01, -0.02, 0.05],
+            v0: [0.3, 0.1, -0.2],
+            p1: [0.0103, -0.0199, 0.0498],
+            v1: [0.31, 0.12, -0.21],
+        };
+        let (t0, t1) = (m.t0, m.t0 + m.h);
+        let fast = m.start_middle_end(t0, t1);
+        let slow = [
+            m.kinematics(t0),
+            m.kinematics(0.5 * (t0 + t1)),
+            m.kinematics(t1),
+        ];
+        let pose = |p: TankPose| [p.x, p.z, p.theta];
+        for (f, s) in fast.iter().zip(&slow) {
+            for (q, scale) in [(0, 1.0), (1, 1e2), (2, 1e5)] {
+                let of = |k: &TankKinematics| pose([k.pose, k.velocity, k.acceleration][q]);
+                for (a, b) in of(f).iter().zip(of(s)) {
+                    assert!((a - b).abs() <= 1e-12 * scale, "{a} against {b}");
+                }
+            }
+        }
+        // A part of the interval is sampled by evaluation.
+        let part = m.start_middle_end(t0, t0 + 0.5 * m.h);
+        assert_eq!(part[2], m.kinematics(t0 + 0.5 * m.h));
     }
 }
