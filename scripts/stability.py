@@ -2,7 +2,7 @@
 Courant numbers from 0.1 to 1.0, through the FMU (fmpy's FMU2Slave), the way a user meets a
 failure. Writes docs/stability.csv and docs/stability.png.
 
-    scripts/stability            (about 40 minutes on 2 cores; --quick for a smoke run; the runs go
+    scripts/stability            (about 10 minutes on 2 cores; --quick for a smoke run; the runs go
                                   through the sweep runner, scripts/sweep.py, one per core)
 
 For each run: survived or failed; how it failed (the solver's typed error, as the FMU logged it
