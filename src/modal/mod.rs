@@ -407,6 +407,11 @@ impl ModalTank {
     /// Outputs of an empty advance at kinematics `kin`: the means are the end's.
     fn hold(&mut self, kin: &TankKinematics) {
         self.end_drivers = self.drivers(kin);
+        self.stand_still();
+    }
+
+    /// Makes the last advance an empty one at the present state: the means are the end's.
+    fn stand_still(&mut self) {
         self.mean_drivers = self.end_drivers;
         self.rate_start.copy_from_slice(&self.beta_rate);
         self.span = 0.0;
@@ -440,13 +445,10 @@ impl ModalTank {
         }
         let span = t_end - self.time;
         if span <= 1e-12 * t_end.abs().max(1.0) {
-            self.mean_drivers = self.end_drivers;
-            self.rate_start.copy_from_slice(&self.beta_rate);
-            self.span = 0.0;
             self.sensor_max.iter_mut().for_each(|m| *m = f64::MIN);
             self.substeps = 0;
             self.steepness = self.run_up_of(&self.beta) * self.steepness_scale;
-            self.refresh_means();
+            self.stand_still();
             return Ok(());
         }
         let pieces = if span <= self.longest_substep {
@@ -601,29 +603,30 @@ impl ModalTank {
         self.step_map = Some(map);
     }
 
-    /// The drivers of `sample`, and whether its modal coefficients are the mean's.
-    fn drivers_of(&self, sample: Sample) -> (&[f64; FIXED_FIELDS], bool) {
-        if sample == Sample::Mean && self.span > 0.0 {
-            (&self.mean_drivers, true)
-        } else {
-            (&self.end_drivers, false)
+    /// The drivers of `sample` (after an empty advance the means are the end's).
+    fn drivers_of(&self, sample: Sample) -> &[f64; FIXED_FIELDS] {
+        match sample {
+            Sample::End => &self.end_drivers,
+            Sample::Mean => &self.mean_drivers,
         }
     }
 
     /// sum_j w_j c_j over the pressure coefficients c of `sample` (see `FIXED_FIELDS`): every
     /// output is one such sum.
     fn weighted(&self, sample: Sample, w: &[f64]) -> f64 {
-        let (drivers, mean) = self.drivers_of(sample);
-        if !mean {
-            return self.weighted_at(drivers, w);
+        match sample {
+            Sample::End => self.weighted_at(&self.end_drivers, w),
+            Sample::Mean => {
+                let (fixed, modal) = w.split_at(FIXED_FIELDS);
+                dot3(fixed, &self.mean_drivers) + dot(modal, &self.mean_coefficients)
+            }
         }
-        let (fixed, modal) = w.split_at(FIXED_FIELDS);
-        dot3(fixed, drivers) + dot(modal, &self.mean_coefficients)
     }
 
     /// Sets what the outputs of the last advance are read from: the modes' mean pressure
     /// coefficients (the mean of R_n' = beta_n'' / kappa_n over the advance is its rate's
-    /// change over the span) and the force and moment, which a master reads every step.
+    /// change over the span; after an empty advance, the end's) and the force and moment,
+    /// which a master reads every step.
     fn refresh_means(&mut self) {
         let t = &self.table;
         let modes = self
@@ -949,8 +952,9 @@ const STATE_MAGIC: &[u8; 8] = b"MPSTLIN2";
 impl ModalTank {
     /// Sensor k's pressure of `sample` \[Pa\].
     fn sensor_pressure_at(&self, k: usize, sample: Sample) -> f64 {
-        let (drivers, _) = self.drivers_of(sample);
-        self.pressure_from(k, drivers, || self.weighted(sample, &self.sensor_fields[k]))
+        self.pressure_from(k, self.drivers_of(sample), || {
+            self.weighted(sample, &self.sensor_fields[k])
+        })
     }
 
     /// Sensor k's pressure \[Pa\]: below the mean surface the linear field, `field`; above it

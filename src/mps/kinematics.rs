@@ -117,12 +117,22 @@ pub trait TankMotion: Sync {
     /// The kinematics at the start, the middle and the end of `[t0, t1]`, what a step of the
     /// linear model samples; a motion may give them more cheaply than three `kinematics` calls.
     fn start_middle_end(&self, t0: f64, t1: f64) -> [TankKinematics; 3] {
-        [
-            self.kinematics(t0),
-            self.kinematics(0.5 * (t0 + t1)),
-            self.kinematics(t1),
-        ]
+        sampled_start_middle_end(self, t0, t1)
     }
+}
+
+/// `TankMotion::start_middle_end` by three `kinematics` calls: the default, and what a motion
+/// that answers some intervals more cheaply falls back to for the others.
+fn sampled_start_middle_end<M: TankMotion + ?Sized>(
+    motion: &M,
+    t0: f64,
+    t1: f64,
+) -> [TankKinematics; 3] {
+    [
+        motion.kinematics(t0),
+        motion.kinematics(0.5 * (t0 + t1)),
+        motion.kinematics(t1),
+    ]
 }
 
 /// The tank never moves.
@@ -228,11 +238,7 @@ impl TankMotion for HermiteMotion {
     fn start_middle_end(&self, t0: f64, t1: f64) -> [TankKinematics; 3] {
         let near = |a: f64, b: f64| (a - b).abs() <= 1e-9 * self.h;
         if !near(t0, self.t0) || !near(t1, self.t0 + self.h) {
-            return [
-                self.kinematics(t0),
-                self.kinematics(0.5 * (t0 + t1)),
-                self.kinematics(t1),
-            ];
+            return sampled_start_middle_end(self, t0, t1);
         }
         let inv_h = 1.0 / self.h;
         // Per coordinate, [position, rate, acceleration] at the start, the middle and the end.
