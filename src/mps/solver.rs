@@ -236,6 +236,16 @@ impl Solver {
                 0.0
             };
         }
+        // ... in a column compressed as a compressible liquid under that pressure is (the
+        // pressure is the lattice's: the mass above a particle does not change), so that
+        // the start is the scheme's equilibrium: from the lattice, the column would fall by
+        // alpha rho g h^2 / 2 and ring at its acoustic period (1.1 mm and 0.06 s in a 0.3 m fill
+        // at c = 20 m/s; below a nanometre at water's own compressibility).
+        let alpha = settings.scheme.effective_compressibility(scene.density);
+        for q in &mut particles.position[..particles.n_fluid] {
+            let z = q.y.clamp(0.0, top);
+            q.y -= alpha * rho_g * (top * z - 0.5 * z * z);
+        }
         let n_active = particles.n_active();
         let n_sensors = scene.sensors.len();
         let pool = rayon::ThreadPoolBuilder::new()
@@ -672,13 +682,15 @@ impl Solver {
         clock.lap(&mut profile.density);
         let alpha = opts.effective_compressibility(sc.density);
         let alpha_over_dt2 = alpha / (dt * dt);
+        let kappa_alpha = self.lattice.compression_response * alpha;
         let system = pressure::assemble(&ops, &surface, sc.density, alpha_over_dt2);
         clock.lap(&mut profile.assembly);
         let source = |i: usize| -> f64 {
-            // A compressible fluid under pressure p is denser by alpha p: the density feedback
+            // A compressible fluid under pressure p is denser by alpha p, which the lattice
+            // sum reads as kappa alpha p (`compression_response`): the density feedback
             // corrects the departure from that, not from n0 (else it reads the compression of
             // the deep fluid as an error and over-pressures it).
-            let deviation = (density_number[i] - n0) / n0 - alpha * p.pressure[i];
+            let deviation = (density_number[i] - n0) / n0 - kappa_alpha * p.pressure[i];
             match opts.source {
                 SourceModel::Density { relaxation } => relaxation * deviation / (dt * dt),
                 SourceModel::Mixed { relaxation } => {
