@@ -97,7 +97,7 @@
     <ScalarVariable name="solver.courant" valueReference="12" description="Courant number of the sub-step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.01" max="2" start="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.sound_speed" valueReference="18" description="Artificial sound speed of the particle model&apos;s liquid (0: water&apos;s own compressibility). 20 m/s brings SPHERIC 10 impacts 2-4 from 1.7-4.1 to 0.8-1.5 times the experiment&apos;s mean peak at depth / 10 and from 2.8-5.5 to 1.3-1.9 times at depth / 14, but the liquid then rings acoustically (docs/validation.md#impact-pressures)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.sound_speed" valueReference="18" description="Artificial sound speed of the particle model&apos;s liquid (0: water&apos;s own compressibility). 20 m/s brings SPHERIC 10 impacts 2-4 from 1.7-4.1 to 1.0-2.1 times the experiment&apos;s mean peak at depth / 10 and from 2.8-5.5 to 1.4-2.0 times at depth / 14, but the liquid then rings acoustically (pressure noise 32 % in smooth sloshing against 16 %) (docs/validation.md#impact-pressures)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="solver.threads" valueReference="14" description="Worker threads of this instance (0 = one per core); results are bit-identical for a given count" causality="parameter" variability="fixed" initial="exact">

@@ -158,7 +158,7 @@ pub fn model_info() -> ModelInfo {
             VR_SOUND_SPEED,
             "m/s",
             0.0,
-            "Artificial sound speed of the particle model's liquid (0: water's own compressibility). 20 m/s brings SPHERIC 10 impacts 2-4 from 1.7-4.1 to 0.8-1.5 times the experiment's mean peak at depth / 10 and from 2.8-5.5 to 1.3-1.9 times at depth / 14, but the liquid then rings acoustically (docs/validation.md#impact-pressures)",
+            "Artificial sound speed of the particle model's liquid (0: water's own compressibility). 20 m/s brings SPHERIC 10 impacts 2-4 from 1.7-4.1 to 1.0-2.1 times the experiment's mean peak at depth / 10 and from 2.8-5.5 to 1.4-2.0 times at depth / 14, but the liquid then rings acoustically (pressure noise 32 % in smooth sloshing against 16 %) (docs/validation.md#impact-pressures)",
         ),
         Variable::integer_parameter(
             "solver.threads",
