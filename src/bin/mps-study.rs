@@ -108,7 +108,7 @@ fn spheric10_ensemble(args: &[String]) {
             threads: 1,
             ..settings
         };
-        let r = spheric10::run_member(spacing, one, member)
+        let r = spheric10::run_member(spacing, one, member, spheric10::EVENTS)
             .unwrap_or_else(|e| fail(&format!("spheric10 member {member}: {e}")));
         let join = |v: &[f64]| {
             v.iter()
@@ -133,7 +133,7 @@ fn spheric10_ensemble(args: &[String]) {
         spheric10::DEPTH / spacing,
         variant.name
     );
-    let runs = spheric10::run_ensemble(spacing, settings, members, parallel)
+    let runs = spheric10::run_ensemble(spacing, settings, members, parallel, spheric10::EVENTS)
         .unwrap_or_else(|e| fail(&format!("spheric10: {e}")));
     println!("event  peaks p_max [mbar] per member");
     for e in 0..spheric10::EVENTS {

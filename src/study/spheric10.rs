@@ -66,13 +66,20 @@ pub struct MemberPeaks {
     pub substeps: u64,
 }
 
-/// Runs one member at spacing `l0` with `settings`.
-pub fn run_member(l0: f64, settings: SolverSettings, member: usize) -> Result<MemberPeaks, String> {
+/// Runs one member at spacing `l0` with `settings` through the first `events` events (at most
+/// `EVENTS`; fewer make a shorter run, for a quick check of the first impacts).
+pub fn run_member(
+    l0: f64,
+    settings: SolverSettings,
+    member: usize,
+    events: usize,
+) -> Result<MemberPeaks, String> {
+    let events = events.clamp(1, EVENTS);
     let mut solver = crate::mps::Solver::new(scene(l0), settings).map_err(|e| e.to_string())?;
     let roll = motion(member);
     // Event k: the period centred at (k + 1/4) T, where theta is largest.
-    let end = (EVENTS as f64 - 0.25) * PERIOD;
-    let (mut p_max, mut p_mean) = (vec![0.0f64; EVENTS], vec![0.0f64; EVENTS]);
+    let end = (events as f64 - 0.25) * PERIOD;
+    let (mut p_max, mut p_mean) = (vec![0.0f64; events], vec![0.0f64; events]);
     let start = Instant::now();
     let steps = (end / SAMPLE).round() as usize;
     for k in 1..=steps {
@@ -81,7 +88,7 @@ pub fn run_member(l0: f64, settings: SolverSettings, member: usize) -> Result<Me
             .advance_to(t, &roll)
             .map_err(|e| format!("t = {t:.3} s: {e}"))?;
         let event = ((t / PERIOD - 0.25) + 0.5).floor();
-        if (0.0..EVENTS as f64).contains(&event) {
+        if (0.0..events as f64).contains(&event) {
             let e = event as usize;
             p_max[e] = p_max[e].max(r.sensor_max[0]);
             p_mean[e] = p_mean[e].max(r.sensor_mean[0]);
@@ -117,12 +124,14 @@ pub fn spread(v: &[f64]) -> Spread {
     }
 }
 
-/// An ensemble of `members` members, `parallel` at a time (each on one thread).
+/// An ensemble of `members` members through `events` events, `parallel` at a time (each on one
+/// thread).
 pub fn run_ensemble(
     l0: f64,
     settings: SolverSettings,
     members: usize,
     parallel: usize,
+    events: usize,
 ) -> Result<Vec<MemberPeaks>, String> {
     let settings = SolverSettings {
         threads: 1,
@@ -134,7 +143,7 @@ pub fn run_ensemble(
         let results: Vec<Result<MemberPeaks, String>> = std::thread::scope(|s| {
             let handles: Vec<_> = batch
                 .iter()
-                .map(|&m| s.spawn(move || run_member(l0, settings, m)))
+                .map(|&m| s.spawn(move || run_member(l0, settings, m, events)))
                 .collect();
             handles
                 .into_iter()
@@ -148,8 +157,8 @@ pub fn run_ensemble(
     Ok(out)
 }
 
-/// The ensemble against the experiment, per aligned impact: (experiment, p_max spread, share of
-/// members within 2 sd of the experiment's mean).
+/// The ensemble of full runs (`EVENTS` events) against the experiment, per aligned impact:
+/// (experiment, p_max spread, share of members within 2 sd of the experiment's mean).
 pub fn compare(members: &[MemberPeaks]) -> Vec<(ImpactStatistics, Spread, f64)> {
     reference::spheric10_impacts()
         .into_iter()

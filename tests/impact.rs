@@ -1,0 +1,66 @@
+//! Impact pressures against SPHERIC Test 10 (`tests/data/spheric10_impacts.csv`, the experiment's
+//! mean and sd over about 100 repetitions): a short, coarse ensemble of the lateral water impact
+//! (2 members at depth / 10 through the first three impacts), so that a regression to spiky
+//! pressures fails. It runs the scheme recommended for impact loads, the improved scheme with an
+//! artificial sound speed of 20 m/s (`solver.sound_speed`): the default scheme's impact 3 at this
+//! spacing (about 100 mbar, docs/validation.md) lies above the bound.
+
+use mps_tank::mps::{SchemeOptions, SolverSettings};
+use mps_tank::study::reference;
+use mps_tank::study::spheric10;
+
+/// Impacts checked: the experiment's 1-3, which are the simulated events 1-3 (event 0 falls in the
+/// ramp; see `spheric10`).
+const IMPACTS: usize = 3;
+
+#[test]
+fn first_impacts_stay_within_the_experiments_scatter() {
+    let settings = SolverSettings {
+        scheme: SchemeOptions::improved().with_sound_speed(20.0),
+        ..Default::default()
+    };
+    let l0 = spheric10::DEPTH / 10.0;
+    let members = spheric10::run_ensemble(l0, settings, 2, 2, IMPACTS + 1)
+        .unwrap_or_else(|e| panic!("SPHERIC 10 at h / 10: {e}"));
+    let experiment = reference::spheric10_impacts();
+    for (k, exp) in experiment.iter().take(IMPACTS).enumerate() {
+        let peaks: Vec<f64> = members.iter().map(|m| m.p_max[k + 1]).collect();
+        let bound = exp.mean + 3.0 * exp.sd;
+        let mean = peaks.iter().sum::<f64>() / peaks.len() as f64;
+        println!(
+            "impact {}: member peaks {:?} mbar, mean {:.1}; experiment {:.1} +- {:.1}, bound {:.1}",
+            k + 1,
+            peaks
+                .iter()
+                .map(|p| (p / 10.0).round() / 10.0)
+                .collect::<Vec<_>>(),
+            mean / 100.0,
+            exp.mean / 100.0,
+            exp.sd / 100.0,
+            bound / 100.0
+        );
+        for p in &peaks {
+            assert!(
+                *p <= bound,
+                "impact {}: a member peaks at {:.1} mbar, above the experiment's mean + 3 sd \
+                 ({:.1} mbar)",
+                k + 1,
+                p / 100.0,
+                bound / 100.0
+            );
+        }
+        // Impact 1 follows the ramped start and is weak by construction (the reference says
+        // so); impacts 2 and 3 must be there at all, within 2 sd of the experiment's mean.
+        if k > 0 {
+            assert!(
+                (mean - exp.mean).abs() <= 2.0 * exp.sd,
+                "impact {}: ensemble mean {:.1} mbar is more than 2 sd from the experiment's \
+                 {:.1} +- {:.1}",
+                k + 1,
+                mean / 100.0,
+                exp.mean / 100.0,
+                exp.sd / 100.0
+            );
+        }
+    }
+}
