@@ -26,7 +26,7 @@ fn first_impacts_stay_within_the_experiments_scatter() {
     for (k, exp) in experiment.iter().take(IMPACTS).enumerate() {
         let peaks: Vec<f64> = members.iter().map(|m| m.p_max[k + 1]).collect();
         let bound = exp.mean + 3.0 * exp.sd;
-        let mean = peaks.iter().sum::<f64>() / peaks.len() as f64;
+        let mean = spheric10::spread(&peaks).mean;
         println!(
             "impact {}: member peaks {:?} mbar, mean {:.1}; experiment {:.1} +- {:.1}, bound {:.1}",
             k + 1,
