@@ -4,8 +4,11 @@
 //! simulated second (the median over the simulated seconds of 5 runs of 20; MPS_BENCH_SECONDS
 //! sets the simulated time) for the default tank and the SPHERIC Test 10 tank; then the model alone
 //! (`modal::ModalTank` stepped from Rust with the same cubic Hermite input interpolation), so
-//! that the FMI layer's share is visible. The master's input signal is computed before the clock
-//! starts: its sines are the master's time, not the FMU's. Run scripts/build-fmu first.
+//! that the FMI layer's share is visible; last, the FMI calls without a step (the set and the get
+//! of each step, and one empty fmi2GetReal: what any call costs before it does anything), the
+//! floor under any model behind this interface on this machine. The master's input signal is
+//! computed before the clock starts: its sines are the master's time, not the FMU's. Run
+//! scripts/build-fmu first.
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
@@ -77,6 +80,39 @@ fn main() {
         report(name, times, check);
     }
     model_alone(h, simulated);
+    calls_alone(&import, steps, &roll);
+}
+
+/// The calls of a step without the step: fmi2SetReal of the roll and fmi2GetReal of the three
+/// loads, then one empty fmi2GetReal, each timed per simulated second of 1 ms calls as above.
+fn calls_alone(import: &Fmi2Import, steps: usize, roll: &[f64]) {
+    let mut tank = import
+        .instantiate_cs("calls", false, false)
+        .expect("instantiate");
+    tank.setup_experiment(None, 0.0, None).unwrap();
+    Common::enter_initialization_mode(&mut tank).unwrap();
+    tank.set_integer(&[VR_MODEL], &[1]).unwrap();
+    Common::exit_initialization_mode(&mut tank).unwrap();
+    println!("the FMI calls alone (no fmi2DoStep; the default tank)");
+    let mut out = [0.0; 3];
+    let mut check = 0.0;
+    let mut times = Vec::new();
+    for _ in 0..5 {
+        times.extend(per_simulated_second(steps, 1e-3, |k| {
+            tank.set_real(&[VR_THETA], std::slice::from_ref(&roll[k]))
+                .unwrap();
+            tank.get_real(&VR_OUT, &mut out).unwrap();
+            check += out[2];
+        }));
+    }
+    report("set + get of a step", times, check);
+    let mut times = Vec::new();
+    for _ in 0..5 {
+        times.extend(per_simulated_second(steps, 1e-3, |_| {
+            tank.get_real(&[], &mut []).unwrap();
+        }));
+    }
+    report("one empty fmi2GetReal", times, 0.0);
 }
 
 /// The same roll through `ModalTank::advance_to`, the pose and rate at each step's end given
