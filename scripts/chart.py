@@ -1,5 +1,5 @@
 """Speed against accuracy: every scheme variant (the two shipped schemes and each improvement
-switched on alone) at three particle spacings, four accuracy measures, each run timed. Writes
+switched on alone) at three particle spacings, five accuracy measures, each run timed. Writes
 docs/speed-accuracy.csv, docs/speed-accuracy.png (Pareto front marked) and the table between the
 `speed-accuracy` markers of docs/performance.md.
 
@@ -36,6 +36,7 @@ CASES = {
     "sloshing-period": "first-mode period error vs linear theory",
     "dam-break-front": "dam-break front RMS error vs Martin & Moyce",
     "pressure-noise": "pressure noise (high-pass RMS / amplitude)",
+    "impact-peak": "SPHERIC 10 impact peaks, RMS error of 2-member means",
 }
 VARIANTS = ["standard", "standard+mixed-source", "standard+shifting", "standard+symmetric-gradient", "improved",
             "improved+symmetric-gradient", "improved-courant-0.5"]
@@ -63,7 +64,8 @@ def pareto(points):
 
 
 def plot(rows, path):
-    fig, axes = plt.subplots(2, 2, figsize=(12, 8.5))
+    fig, axes = plt.subplots(2, 3, figsize=(17, 8.5))
+    axes.flat[-1].axis("off")  # five measures on six panels: the last holds the legend
     for ax, (case, title) in zip(axes.flat, CASES.items()):
         ok = [r for r in rows if r["case"] == case and r["error"] not in ("nan", "")]
         for variant in VARIANTS:
@@ -82,8 +84,13 @@ def plot(rows, path):
                 label="Pareto front")
         failed = [r for r in rows if r["case"] == case and r["error"] in ("nan", "")]
         if failed:
-            ax.text(0.02, 0.02, "failed: " + ", ".join(f"{r['variant']}@{r['spacing_m']}" for r in failed),
-                    transform=ax.transAxes, fontsize=6, color="red")
+            # One line per spacing; "every variant" where none ran (a spacing the scene refuses).
+            lines = []
+            for l0 in sorted({r["spacing_m"] for r in failed}, key=float):
+                names = [r["variant"] for r in failed if r["spacing_m"] == l0]
+                lines.append(f"failed at {l0}: " + ("every variant" if set(VARIANTS) <= set(names)
+                                                      else ", ".join(names)))
+            ax.text(0.02, 0.02, "\n".join(lines), transform=ax.transAxes, fontsize=6, color="red")
         ax.set_xscale("log")
         ax.set_yscale("log")
         # Ticks at 1, 2, 5 per decade, each labelled readably: errors in per cent, times in
@@ -97,10 +104,10 @@ def plot(rows, path):
         ax.set_ylabel("error")
         ax.grid(alpha=0.3, which="both")
     handles, labels = axes.flat[0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", ncol=4, fontsize=8)
+    axes.flat[-1].legend(handles, labels, loc="center", fontsize=9)
     fig.suptitle("MpsTank: speed against accuracy (labels: particle spacing l0 in m; lower left is better)",
                  fontsize=11)
-    fig.tight_layout(rect=(0, 0.06, 1, 1))
+    fig.tight_layout()
     fig.savefig(path, dpi=110)
 
 
@@ -118,9 +125,9 @@ def tick_seconds(v, _pos=None):
 
 
 def readme_table(rows):
-    lines = ["| variant | l0 [m] | hydrostatic | period | dam-break front | pressure noise | "
-             "wall s per sim. s (hydro / period / dam / noise) |",
-             "|---|---|---|---|---|---|---|"]
+    lines = ["| variant | l0 [m] | hydrostatic | period | dam-break front | pressure noise | impact peaks | "
+             "wall s per sim. s (hydro / period / dam / noise / impact) |",
+             "|---|---|---|---|---|---|---|---|"]
     for variant in VARIANTS:
         for l0 in SPACINGS:
             sel = {r["case"]: r for r in rows if r["variant"] == variant and float(r["spacing_m"]) == l0}

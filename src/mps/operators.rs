@@ -152,6 +152,19 @@ impl Operators<'_> {
         s * (DIM as f64 / self.lattice.n0)
     }
 
+    /// Rate of the number density, (1/n0) Dn_i/Dt = (1/n0) sum_j (dw/dr) (u_j - u_i) . r_ij / r
+    /// with the kernel's own derivative dw/dr = -re / r^2: the higher-order source of Khayyer &
+    /// Gotoh (2009, Coastal Eng. J. 51), the time derivative of n differentiated through the
+    /// kernel instead of the divergence model's weighting.
+    pub fn number_density_rate(&self, i: usize, u: &[Vec2]) -> f64 {
+        let re = self.lattice.re;
+        let mut s = 0.0;
+        for (j, r_ij, r, _) in self.pairs(i) {
+            s -= re * (u[j] - u[i]).dot(&r_ij) / (r * r * r);
+        }
+        s / self.lattice.n0
+    }
+
     /// 2D / (lambda n0).
     #[inline]
     pub fn laplacian_coefficient(&self) -> f64 {
@@ -237,6 +250,35 @@ mod tests {
             rows += 1;
         }
         assert_eq!(rows, 6);
+    }
+
+    /// The higher-order source's rate is the time derivative of the number density: against a
+    /// central difference of n along a velocity field that shears, compresses and rotates.
+    #[test]
+    fn number_density_rate_is_the_derivative_of_n() {
+        let l0 = 0.01;
+        let (pos, c) = patch(l0);
+        let u: Vec<Vec2> = pos
+            .iter()
+            .map(|p| Vec2::new(0.7 * p.x - 0.4 * p.y + 0.1, 0.9 * p.x * p.x - 0.2 * p.y))
+            .collect();
+        let lattice = LatticeConstants::for_lattice(2, l0, 2.1);
+        let density_at = |dt: f64| {
+            let moved: Vec<Vec2> = pos.iter().zip(&u).map(|(p, v)| p + v * dt).collect();
+            let list = neighbours::build(&moved, moved.len(), lattice.re * 1.2);
+            let pairs = neighbours::Pairs::build(&moved, &list, lattice.re);
+            Operators {
+                pairs: &pairs,
+                lattice,
+                n_pressure: moved.len(),
+            }
+            .number_density(c)
+        };
+        let dt = 1e-5;
+        let fd = (density_at(dt) - density_at(-dt)) / (2.0 * dt) / lattice.n0;
+        let rate = with_ops(l0, |ops, _, c| ops.number_density_rate(c, &u));
+        assert!(fd.abs() > 0.1, "the field changes n: {fd}");
+        assert!((rate - fd).abs() < 1e-6 * fd.abs(), "rate {rate} vs {fd}");
     }
 
     #[test]

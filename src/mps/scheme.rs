@@ -30,6 +30,16 @@ pub enum SourceModel {
     /// -(div u*)/dt + gamma (n* - n0)/(n0 dt^2): velocity divergence with a weak density
     /// feedback (Tanaka & Masunaga 2010).
     Mixed { relaxation: f64 },
+    /// (1/n0)(Dn*/Dt)/dt with the kernel's derivative (higher-order source, HS: Khayyer &
+    /// Gotoh 2009, Coastal Eng. J. 51) and a density feedback; with `error_compensation` also
+    /// the error-compensating source (ECS, Khayyer & Gotoh 2011, J. Comput. Phys. 230), whose two
+    /// terms scale with the error itself, |d| r/dt + |r dt| d/dt^2 (d the density deviation, r
+    /// the rate), added to the fixed `relaxation` d/dt^2. Measured and not used: pressure noise
+    /// in smooth sloshing 49 % (47.5 % with ECS) against Mixed's 16 % (docs/validation.md).
+    HigherOrder {
+        relaxation: f64,
+        error_compensation: bool,
+    },
 }
 
 /// All switches of a scheme; the chart and stability scripts toggle them one at a time.

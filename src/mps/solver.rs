@@ -696,6 +696,22 @@ impl Solver {
                 SourceModel::Mixed { relaxation } => {
                     -ops.divergence(i, &velocity) / dt + relaxation * deviation / (dt * dt)
                 }
+                SourceModel::HigherOrder {
+                    relaxation,
+                    error_compensation,
+                } => {
+                    // The lattice sum reads a compression as kappa times its size
+                    // (`compression_response`): divided by kappa the rate is -div u on the
+                    // scale of the Laplacian it is balanced against.
+                    let rate =
+                        ops.number_density_rate(i, &velocity) / self.lattice.compression_response;
+                    let mut feedback = relaxation * deviation / (dt * dt);
+                    if error_compensation {
+                        feedback +=
+                            deviation.abs() * rate / dt + (rate * dt).abs() * deviation / (dt * dt);
+                    }
+                    rate / dt + feedback
+                }
             }
         };
         // The compressible continuity equation's memory: (alpha / dt^2) p_old on the right.

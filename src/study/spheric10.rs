@@ -64,6 +64,7 @@ pub struct MemberPeaks {
     pub wall_s: f64,
     pub simulated_s: f64,
     pub substeps: u64,
+    pub fluid_particles: usize,
 }
 
 /// Runs one member at spacing `l0` with `settings` through the first `events` events (at most
@@ -100,6 +101,7 @@ pub fn run_member(
         wall_s: start.elapsed().as_secs_f64(),
         simulated_s: end,
         substeps: solver.substeps_total(),
+        fluid_particles: solver.particles().n_fluid,
     })
 }
 

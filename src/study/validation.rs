@@ -3,8 +3,9 @@
 
 use super::martin_moyce;
 use super::signal::{fit_damped_period, mean};
+use super::spheric10;
 use crate::mps::kinematics::{AtRest, Harmonic};
-use crate::mps::scheme::GradientModel;
+use crate::mps::scheme::{GradientModel, SourceModel};
 use crate::mps::{
     SceneConfig, SchemeOptions, Solver, SolverSettings, TankKinematics, TankMotion, TankPose, Vec2,
 };
@@ -62,6 +63,26 @@ pub fn variants() -> Vec<Variant> {
             },
         ),
         v(
+            "improved+higher-order-source",
+            SchemeOptions {
+                source: SourceModel::HigherOrder {
+                    relaxation: 0.05,
+                    error_compensation: false,
+                },
+                ..improved
+            },
+        ),
+        v(
+            "improved+error-compensating-source",
+            SchemeOptions {
+                source: SourceModel::HigherOrder {
+                    relaxation: 0.05,
+                    error_compensation: true,
+                },
+                ..improved
+            },
+        ),
+        v(
             "improved+sound-speed-10",
             SchemeOptions {
                 sound_speed: Some(10.0),
@@ -94,7 +115,7 @@ pub fn variant(name: &str) -> Option<Variant> {
     variants().into_iter().find(|v| v.name == name)
 }
 
-/// The four accuracy measures of the chart.
+/// The five accuracy measures of the chart.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Case {
     /// Calm tank (1 m, 0.4 m deep): mean relative error of the wall pressure at three sensors
@@ -111,14 +132,23 @@ pub enum Case {
     /// first natural frequency): RMS of the high-pass part of a wall sensor's pressure (signal
     /// minus its 0.1 s moving average), relative to the amplitude of the smooth part.
     PressureNoise,
+    /// SPHERIC Test 10 lateral water impact, an ensemble of `IMPACT_MEMBERS` members
+    /// ([`spheric10`]): RMS over the first four impacts of the ensemble-mean `p_max` peak's
+    /// error relative to the experiment's mean.
+    ImpactPeak,
 }
 
+/// Members of the chart's impact-peak ensemble: two, the fewest that give a spread, to keep
+/// the chart's run time within an hour.
+pub const IMPACT_MEMBERS: usize = 2;
+
 impl Case {
-    pub const ALL: [Case; 4] = [
+    pub const ALL: [Case; 5] = [
         Case::Hydrostatic,
         Case::SloshingPeriod,
         Case::DamBreakFront,
         Case::PressureNoise,
+        Case::ImpactPeak,
     ];
 
     pub fn name(self) -> &'static str {
@@ -127,6 +157,7 @@ impl Case {
             Case::SloshingPeriod => "sloshing-period",
             Case::DamBreakFront => "dam-break-front",
             Case::PressureNoise => "pressure-noise",
+            Case::ImpactPeak => "impact-peak",
         }
     }
 
@@ -187,7 +218,40 @@ pub fn run(case: Case, variant: &Variant, l0: f64) -> Result<CaseResult, String>
         Case::SloshingPeriod => sloshing_period(settings, l0),
         Case::DamBreakFront => dam_break_front(settings, l0),
         Case::PressureNoise => pressure_noise(settings, l0),
+        Case::ImpactPeak => impact_peak(settings, l0),
     }
+}
+
+/// The chart's impact measure (see [`Case::ImpactPeak`]). The members run side by side, one
+/// thread each; the wall time is the ensemble's, over the members' simulated time together,
+/// so that it compares with the other cases' runs on all cores.
+fn impact_peak(settings: SolverSettings, l0: f64) -> Result<CaseResult, String> {
+    let parallel = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let start = Instant::now();
+    let members =
+        spheric10::run_ensemble(l0, settings, IMPACT_MEMBERS, parallel, spheric10::EVENTS)?;
+    let wall_s = start.elapsed().as_secs_f64();
+    let impacts = spheric10::compare(&members);
+    let squares: f64 = impacts
+        .iter()
+        .map(|(exp, s, _)| ((s.mean - exp.mean) / exp.mean).powi(2))
+        .sum();
+    let means: Vec<String> = impacts
+        .iter()
+        .map(|(_, s, _)| format!("{:.1}", s.mean / 100.0))
+        .collect();
+    Ok(CaseResult {
+        error: (squares / impacts.len() as f64).sqrt(),
+        simulated_s: members.iter().map(|m| m.simulated_s).sum(),
+        wall_s,
+        substeps: members.iter().map(|m| m.substeps).sum(),
+        fluid_particles: members[0].fluid_particles,
+        detail: format!(
+            "impacts 1-4 ensemble mean p_max {} mbar; worst {:.2} experimental sd",
+            means.join(" / "),
+            spheric10::impact_error(&members)
+        ),
+    })
 }
 
 /// Advances `solver` to each of `times` under `motion`, calling `sample` after each; timed.
