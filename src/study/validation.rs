@@ -1,4 +1,4 @@
-//! The accuracy study behind the speed/accuracy chart: four measures against analytic answers
+//! The accuracy study behind the speed/accuracy chart: five measures against analytic answers
 //! and published experiments, for any scheme variant and spacing, each timed.
 
 use super::martin_moyce;
