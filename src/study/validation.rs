@@ -63,6 +63,13 @@ pub fn variants() -> Vec<Variant> {
             },
         ),
         v(
+            "improved+corrected-gradient",
+            SchemeOptions {
+                gradient: GradientModel::Corrected,
+                ..improved
+            },
+        ),
+        v(
             "improved+higher-order-source",
             SchemeOptions {
                 source: SourceModel::HigherOrder {
