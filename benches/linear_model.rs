@@ -11,7 +11,7 @@
 //! scripts/build-fmu first.
 
 use fmi::fmi2::import::Fmi2Import;
-use fmi::fmi2::instance::{CoSimulation, Common};
+use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use mps_tank::modal::{ModalSettings, ModalTank};
 use mps_tank::mps::kinematics::HermiteMotion;
 use mps_tank::mps::scene::default_probes;
@@ -56,18 +56,7 @@ fn main() {
         let mut times = Vec::new();
         let mut check = 0.0;
         for run in 0..5 {
-            let mut tank = import
-                .instantiate_cs(&format!("tank{run}"), false, false)
-                .expect("instantiate");
-            tank.setup_experiment(None, 0.0, None).unwrap();
-            Common::enter_initialization_mode(&mut tank).unwrap();
-            tank.set_real(
-                &[VR_TANK_LENGTH, VR_TANK_HEIGHT, VR_DEPTH, VR_PIVOT_X],
-                &[l, ht, d, 0.5 * l],
-            )
-            .unwrap();
-            tank.set_integer(&[VR_MODEL], &[1]).unwrap();
-            Common::exit_initialization_mode(&mut tank).unwrap();
+            let mut tank = linear_tank(&import, &format!("tank{run}"), (l, ht, d));
             let mut out = [0.0; 3];
             times.extend(per_simulated_second(steps, h, |k| {
                 tank.set_real(&[VR_THETA], std::slice::from_ref(&roll[k]))
@@ -83,16 +72,28 @@ fn main() {
     calls_alone(&import, steps, &roll);
 }
 
-/// The calls of a step without the step: fmi2SetReal of the roll and fmi2GetReal of the three
-/// loads, then one empty fmi2GetReal, each timed per simulated second of 1 ms calls as above.
-fn calls_alone(import: &Fmi2Import, steps: usize, roll: &[f64]) {
+/// An instance of MpsTank.fmu running the linear model (solver.model = 1) in the tank of
+/// (length, height, fill depth), rolled about the bottom centre, initialised at t = 0.
+fn linear_tank(import: &Fmi2Import, name: &str, (l, ht, d): (f64, f64, f64)) -> InstanceCS {
     let mut tank = import
-        .instantiate_cs("calls", false, false)
+        .instantiate_cs(name, false, false)
         .expect("instantiate");
     tank.setup_experiment(None, 0.0, None).unwrap();
     Common::enter_initialization_mode(&mut tank).unwrap();
+    tank.set_real(
+        &[VR_TANK_LENGTH, VR_TANK_HEIGHT, VR_DEPTH, VR_PIVOT_X],
+        &[l, ht, d, 0.5 * l],
+    )
+    .unwrap();
     tank.set_integer(&[VR_MODEL], &[1]).unwrap();
     Common::exit_initialization_mode(&mut tank).unwrap();
+    tank
+}
+
+/// The calls of a step without the step: fmi2SetReal of the roll and fmi2GetReal of the three
+/// loads, then one empty fmi2GetReal, each timed per simulated second of 1 ms calls as above.
+fn calls_alone(import: &Fmi2Import, steps: usize, roll: &[f64]) {
+    let mut tank = linear_tank(import, "calls", TANKS[0].1);
     println!("the FMI calls alone (no fmi2DoStep; the default tank)");
     let mut out = [0.0; 3];
     let mut check = 0.0;

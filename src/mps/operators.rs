@@ -218,15 +218,19 @@ mod tests {
 
     fn with_ops<R>(l0: f64, f: impl FnOnce(&Operators, &[Vec2], usize) -> R) -> R {
         let (pos, centre) = patch(l0);
+        ops_at(&pos, l0, |ops| f(ops, &pos, centre))
+    }
+
+    /// The operators of particles at `pos` (every one carrying pressure) on the lattice of `l0`.
+    fn ops_at<R>(pos: &[Vec2], l0: f64, f: impl FnOnce(&Operators) -> R) -> R {
         let lattice = LatticeConstants::for_lattice(2, l0, 2.1);
-        let list = neighbours::build(&pos, pos.len(), lattice.re * 1.2);
-        let pairs = neighbours::Pairs::build(&pos, &list, lattice.re);
-        let ops = Operators {
+        let list = neighbours::build(pos, pos.len(), lattice.re * 1.2);
+        let pairs = neighbours::Pairs::build(pos, &list, lattice.re);
+        f(&Operators {
             pairs: &pairs,
             lattice,
             n_pressure: pos.len(),
-        };
-        f(&ops, &pos, centre)
+        })
     }
 
     #[test]
@@ -262,20 +266,13 @@ mod tests {
             .iter()
             .map(|p| Vec2::new(0.7 * p.x - 0.4 * p.y + 0.1, 0.9 * p.x * p.x - 0.2 * p.y))
             .collect();
-        let lattice = LatticeConstants::for_lattice(2, l0, 2.1);
+        let n0 = LatticeConstants::for_lattice(2, l0, 2.1).n0;
         let density_at = |dt: f64| {
             let moved: Vec<Vec2> = pos.iter().zip(&u).map(|(p, v)| p + v * dt).collect();
-            let list = neighbours::build(&moved, moved.len(), lattice.re * 1.2);
-            let pairs = neighbours::Pairs::build(&moved, &list, lattice.re);
-            Operators {
-                pairs: &pairs,
-                lattice,
-                n_pressure: moved.len(),
-            }
-            .number_density(c)
+            ops_at(&moved, l0, |ops| ops.number_density(c))
         };
         let dt = 1e-5;
-        let fd = (density_at(dt) - density_at(-dt)) / (2.0 * dt) / lattice.n0;
+        let fd = (density_at(dt) - density_at(-dt)) / (2.0 * dt) / n0;
         let rate = with_ops(l0, |ops, _, c| ops.number_density_rate(c, &u));
         assert!(fd.abs() > 0.1, "the field changes n: {fd}");
         assert!((rate - fd).abs() < 1e-6 * fd.abs(), "rate {rate} vs {fd}");
@@ -334,20 +331,14 @@ mod tests {
             .iter()
             .position(|r| (r - pos[c]).norm() < 1e-12)
             .unwrap();
-        let lattice = LatticeConstants::for_lattice(2, l0, 2.1);
-        let list = neighbours::build(&keep, keep.len(), lattice.re * 1.2);
-        let pairs = neighbours::Pairs::build(&keep, &list, lattice.re);
-        let ops = Operators {
-            pairs: &pairs,
-            lattice,
-            n_pressure: keep.len(),
-        };
         let p: Vec<f64> = keep.iter().map(|r| 1.0 + 4.0 * r.x + 7.0 * r.y).collect();
-        let g = ops.pressure_gradient_corrected(centre, &p);
-        assert!((g - Vec2::new(4.0, 7.0)).norm() < 1e-9, "{g}");
-        // The uncorrected gradient is off there, which is what the correction is for.
-        let plain = ops.pressure_gradient(centre, &p);
-        assert!((plain - Vec2::new(4.0, 7.0)).norm() > 0.5);
+        ops_at(&keep, l0, |ops| {
+            let g = ops.pressure_gradient_corrected(centre, &p);
+            assert!((g - Vec2::new(4.0, 7.0)).norm() < 1e-9, "{g}");
+            // The uncorrected gradient is off there, which is what the correction is for.
+            let plain = ops.pressure_gradient(centre, &p);
+            assert!((plain - Vec2::new(4.0, 7.0)).norm() > 0.5);
+        });
     }
 
     #[test]
