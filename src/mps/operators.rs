@@ -152,6 +152,30 @@ impl Operators<'_> {
         s * (DIM as f64 / self.lattice.n0)
     }
 
+    /// Divergence with the first-order correction matrix: tr(C_i^-1 (1/n0) sum r_ij (u_j - u_i)^T
+    /// w / r^2), C_i = (1/n0) sum w r_ij r_ij^T / r^2 over all neighbours. Exact for a linear
+    /// velocity field on any arrangement; the plain model reads a shear of a disordered
+    /// arrangement as compression. Falls back to the plain model where C_i is ill-conditioned.
+    pub fn divergence_corrected(&self, i: usize, u: &[Vec2]) -> f64 {
+        let mut c = Matrix2::zeros();
+        let mut g = Matrix2::zeros();
+        for (j, r_ij, r, w) in self.pairs(i) {
+            let k = w / (r * r);
+            c += (r_ij * r_ij.transpose()) * k;
+            g += (r_ij * (u[j] - u[i]).transpose()) * k;
+        }
+        let n0 = self.lattice.n0;
+        let c = c / n0;
+        let (det, tr) = (c.determinant(), c.trace());
+        if det > 0.05
+            && tr > 0.4
+            && let Some(inv) = c.try_inverse()
+        {
+            return (inv * (g / n0)).trace();
+        }
+        self.divergence(i, u)
+    }
+
     /// Rate of the number density, (1/n0) Dn_i/Dt = (1/n0) sum_j (dw/dr) (u_j - u_i) . r_ij / r
     /// with the kernel's own derivative dw/dr = -re / r^2: the higher-order source of Khayyer &
     /// Gotoh (2009, Coastal Eng. J. 51), the time derivative of n differentiated through the
@@ -366,6 +390,26 @@ mod tests {
                 .map(|r| Vec2::new(3.0 * r.x + r.y, -r.y + 2.0))
                 .collect();
             assert!((ops.divergence(c, &u) - 2.0).abs() < 1e-9);
+            assert!((ops.divergence_corrected(c, &u) - 2.0).abs() < 1e-9);
+        });
+    }
+
+    #[test]
+    fn corrected_divergence_sees_no_compression_in_a_sheared_disordered_patch() {
+        // The lattice jittered by up to 0.15 l0 (a fixed pseudo-random pattern), sheared.
+        let l0 = 0.01;
+        let (mut pos, c) = patch(l0);
+        for (k, r) in pos.iter_mut().enumerate() {
+            let h = |s: f64| ((k as f64 * s).sin() * 43758.5453).fract();
+            *r += Vec2::new(h(12.9898), h(78.233)) * (0.15 * l0);
+        }
+        let u: Vec<Vec2> = pos.iter().map(|r| Vec2::new(5.0 * r.y, 0.0)).collect();
+        ops_at(&pos, l0, |ops| {
+            let corrected = ops.divergence_corrected(c, &u);
+            assert!(corrected.abs() < 1e-9, "{corrected}");
+            // The plain model reads the shear of the disordered neighbours as a compression.
+            let plain = ops.divergence(c, &u);
+            assert!(plain.abs() > 0.01, "{plain}");
         });
     }
 }

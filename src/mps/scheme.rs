@@ -28,8 +28,15 @@ pub enum SourceModel {
     /// gamma (n* - n0) / (n0 dt^2): density deviation only (Koshizuka & Oka 1996).
     Density { relaxation: f64 },
     /// -(div u*)/dt + gamma (n* - n0)/(n0 dt^2): velocity divergence with a weak density
-    /// feedback (Tanaka & Masunaga 2010).
-    Mixed { relaxation: f64 },
+    /// feedback (Tanaka & Masunaga 2010). With `corrected_divergence` the divergence carries the
+    /// first-order correction matrix ([`Operators::divergence_corrected`](super::operators::Operators::divergence_corrected)),
+    /// exact for any linear velocity field on any arrangement. Measured and not used: pressure
+    /// noise in smooth sloshing 16.4 % against 15-16 % with the plain divergence
+    /// (docs/validation.md): the noise is not the divergence model's first-order error.
+    Mixed {
+        relaxation: f64,
+        corrected_divergence: bool,
+    },
     /// (1/n0)(Dn*/Dt)/dt with the kernel's derivative (higher-order source, HS: Khayyer &
     /// Gotoh 2009, Coastal Eng. J. 51) and a density feedback; with `error_compensation` also
     /// the error-compensating source (ECS, Khayyer & Gotoh 2011, J. Comput. Phys. 230), whose two
@@ -82,7 +89,10 @@ impl SchemeOptions {
     pub fn improved() -> Self {
         Self {
             gradient: GradientModel::Koshizuka,
-            source: SourceModel::Mixed { relaxation: 0.05 },
+            source: SourceModel::Mixed {
+                relaxation: 0.05,
+                corrected_divergence: false,
+            },
             shifting: 8.0,
             compressibility: 4.5e-10,
             sound_speed: None,

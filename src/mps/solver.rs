@@ -693,8 +693,16 @@ impl Solver {
             let deviation = (density_number[i] - n0) / n0 - kappa_alpha * p.pressure[i];
             match opts.source {
                 SourceModel::Density { relaxation } => relaxation * deviation / (dt * dt),
-                SourceModel::Mixed { relaxation } => {
-                    -ops.divergence(i, &velocity) / dt + relaxation * deviation / (dt * dt)
+                SourceModel::Mixed {
+                    relaxation,
+                    corrected_divergence,
+                } => {
+                    let divergence = if corrected_divergence {
+                        ops.divergence_corrected(i, &velocity)
+                    } else {
+                        ops.divergence(i, &velocity)
+                    };
+                    -divergence / dt + relaxation * deviation / (dt * dt)
                 }
                 SourceModel::HigherOrder {
                     relaxation,

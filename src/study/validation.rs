@@ -70,6 +70,16 @@ pub fn variants() -> Vec<Variant> {
             },
         ),
         v(
+            "improved+corrected-divergence",
+            SchemeOptions {
+                source: SourceModel::Mixed {
+                    relaxation: 0.05,
+                    corrected_divergence: true,
+                },
+                ..improved
+            },
+        ),
+        v(
             "improved+higher-order-source",
             SchemeOptions {
                 source: SourceModel::HigherOrder {
@@ -493,7 +503,10 @@ fn dam_break_front(settings: SolverSettings, l0: f64) -> Result<CaseResult, Stri
     ))
 }
 
-fn pressure_noise(settings: SolverSettings, l0: f64) -> Result<CaseResult, String> {
+/// The smooth-sloshing noise case: a 1 m tank, 0.3 m deep, swayed by 1 cm at 0.8 of its first
+/// sloshing frequency (amplitude ramped in over 1 s), with a sensor on the left wall at 0.1 m.
+/// Its pressure is read from `NOISE_FROM` to `NOISE_END` s every `NOISE_SAMPLE` s.
+pub fn noise_scene(l0: f64) -> (SceneConfig, Harmonic) {
     let scene = SceneConfig {
         sensors: vec![Vec2::new(0.0, 0.1)],
         tank_breadth: 0.1,
@@ -504,15 +517,40 @@ fn pressure_noise(settings: SolverSettings, l0: f64) -> Result<CaseResult, Strin
         omega: 0.8 * sloshing_omega(&scene),
         ramp: 1.0,
     };
-    let (dt, end, from) = (0.005, 6.0, 2.0);
+    (scene, motion)
+}
+
+/// Start, end and sampling interval of the noise case's reading \[s\].
+pub const NOISE_FROM: f64 = 2.0;
+pub const NOISE_END: f64 = 6.0;
+pub const NOISE_SAMPLE: f64 = 0.005;
+
+fn pressure_noise(settings: SolverSettings, l0: f64) -> Result<CaseResult, String> {
+    let (scene, motion) = noise_scene(l0);
+    // A probe in the fluid at the tank's centre, near the bottom: the sloshing hardly moves the
+    // pressure there (a node of the first mode), so what it reads beyond the smooth part says
+    // whether the noise is the sensor's own or the whole pressure field's.
+    let (centre, (rho, g)) = (Vec2::new(0.5, 0.04), (scene.density, scene.gravity));
+    let (dt, end, from) = (NOISE_SAMPLE, NOISE_END, NOISE_FROM);
     let mut solver = solver_for(scene, settings)?;
-    let mut p = Vec::new();
+    let (mut p, mut centre_p) = (Vec::new(), Vec::new());
     let wall = timed_run(&mut solver, &motion, dt, end, |t, s| {
         if t > from - 0.06 {
             p.push(s.measure().sensor_pressure[0]);
+            centre_p.push(fluid_pressure_near(s, centre, rho * g));
         }
     })?;
-    // Centred 0.1 s moving average as the smooth part; the edges (half a window) are dropped.
+    let (rms, amplitude) = noise_and_amplitude(&p, dt);
+    let (centre_rms, _) = noise_and_amplitude(&centre_p, dt);
+    let detail = format!(
+        "noise RMS {rms:.1} Pa, smooth amplitude {amplitude:.1} Pa; in the fluid at the tank centre {centre_rms:.1} Pa"
+    );
+    Ok(result(rms / amplitude, end, wall, &solver, detail))
+}
+
+/// Residual RMS of a signal sampled every `dt` about its centred 0.1 s moving average (the
+/// smooth part), and half the smooth part's range; the edges (half a window) are dropped.
+pub fn noise_and_amplitude(p: &[f64], dt: f64) -> (f64, f64) {
     let half = (0.05 / dt).round() as usize;
     let (mut smooth, mut residual) = (Vec::new(), Vec::new());
     for k in half..p.len() - half {
@@ -524,7 +562,26 @@ fn pressure_noise(settings: SolverSettings, l0: f64) -> Result<CaseResult, Strin
     let (lo, hi) = smooth
         .iter()
         .fold((f64::MAX, f64::MIN), |(a, b), &x| (a.min(x), b.max(x)));
-    let amplitude = 0.5 * (hi - lo);
-    let detail = format!("noise RMS {rms:.1} Pa, smooth amplitude {amplitude:.1} Pa");
-    Ok(result(rms / amplitude, end, wall, &solver, detail))
+    (rms, 0.5 * (hi - lo))
+}
+
+/// Kernel-weighted mean pressure of the fluid particles within re of `point` (tank frame),
+/// each carried to the point's height by the hydrostatic gradient `rho_g`.
+pub fn fluid_pressure_near(s: &Solver, point: Vec2, rho_g: f64) -> f64 {
+    let re = s.lattice().re;
+    let pressure = &s.particles().pressure;
+    let (sum, weight) = s
+        .fluid_positions_tank_frame()
+        .iter()
+        .enumerate()
+        .map(|(i, x)| (i, x, (x - point).norm()))
+        .filter(|(_, _, r)| *r < re)
+        .fold((0.0, 0.0), |(sum, weight), (i, x, r)| {
+            let w = crate::mps::kernel::weight(r.max(0.3 * s.spacing()), re);
+            (
+                sum + w * (pressure[i] + rho_g * (x.y - point.y)),
+                weight + w,
+            )
+        });
+    if weight > 0.0 { sum / weight } else { 0.0 }
 }
