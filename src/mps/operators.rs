@@ -87,6 +87,25 @@ impl Operators<'_> {
         g * (DIM as f64 / self.lattice.n0)
     }
 
+    /// Pressure gradient with the pair sum of CMPS (Khayyer & Gotoh 2008) measured from i's
+    /// neighbourhood minimum: (D/n0) sum_j (p_i + p_j - 2 p_min) r_ij w / r^2 over
+    /// pressure-carrying neighbours. Every pair term is repulsive as in the Koshizuka form, and
+    /// i and j see nearly the same one (they differ by their minima only). It is the Koshizuka
+    /// form plus (p_i - p_min) (D/n0) sum r_ij w / r^2, which vanishes on a full lattice and in
+    /// a disordered neighbourhood pushes the particle away from the side where its neighbours
+    /// crowd. Measured and not used: pressure noise in smooth sloshing 9.5 % against 15 %, but
+    /// the first sloshing period 5.7 % short (docs/validation.md).
+    pub fn pressure_gradient_pair_sum(&self, i: usize, p: &[f64]) -> Vec2 {
+        let p_min = self.pressure_minimum(i, p);
+        let mut g = Vec2::zeros();
+        for (j, r_ij, r, w) in self.pairs(i) {
+            if j < self.n_pressure {
+                g += r_ij * ((p[i] + p[j] - 2.0 * p_min) * w / (r * r));
+            }
+        }
+        g * (DIM as f64 / self.lattice.n0)
+    }
+
     /// Smallest pressure among i and its pressure-carrying neighbours.
     pub fn pressure_minimum(&self, i: usize, p: &[f64]) -> f64 {
         self.pairs(i)
@@ -317,9 +336,35 @@ mod tests {
                 ops.pressure_gradient(c, &p),
                 ops.pressure_gradient_corrected(c, &p),
                 ops.pressure_gradient_symmetric(c, &p),
+                ops.pressure_gradient_pair_sum(c, &p),
             ] {
                 assert!((g - Vec2::new(2.0, -5.0)).norm() < 1e-9, "{g}");
             }
+        });
+    }
+
+    #[test]
+    fn pair_sum_gradient_pushes_a_particle_away_from_crowding_neighbours() {
+        // The centre particle's right-hand neighbour moved in to 0.7 l0, under a pressure that
+        // rises to the right: the pair-sum form adds (p_i - p_min) (D/n0) sum r w / r^2 to the
+        // Koshizuka form, a gradient towards the crowded side (an acceleration away from it).
+        let l0 = 0.01;
+        let (mut pos, c) = patch(l0);
+        pos[c + 1].x -= 0.3 * l0;
+        let p: Vec<f64> = pos.iter().map(|r| 1000.0 + 9810.0 * r.x).collect();
+        ops_at(&pos, l0, |ops| {
+            let p_min = ops.pressure_minimum(c, &p);
+            let crowd: Vec2 = ops
+                .pairs(c)
+                .map(|(_, r_ij, r, w)| r_ij * (w / (r * r)))
+                .sum::<Vec2>()
+                * (DIM as f64 / ops.lattice.n0);
+            let extra = ops.pressure_gradient_pair_sum(c, &p) - ops.pressure_gradient(c, &p);
+            assert!(
+                (extra - crowd * (p[c] - p_min)).norm() < 1e-9 * extra.norm(),
+                "{extra}"
+            );
+            assert!(extra.x > 0.0 && extra.x > 10.0 * extra.y.abs(), "{extra}");
         });
     }
 

@@ -20,6 +20,9 @@ pub enum GradientModel {
     Symmetric,
     /// (p_j - p_min) with the first-order correction matrix, Khayyer & Gotoh (2011).
     Corrected,
+    /// (p_i + p_j - 2 p_min) form: every pair force repulsive, nearly equal and opposite, and
+    /// the Koshizuka form on a full lattice ([`Operators::pressure_gradient_pair_sum`](super::operators::Operators::pressure_gradient_pair_sum)).
+    PairSum,
 }
 
 /// Source term of the pressure Poisson equation.

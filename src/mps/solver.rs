@@ -777,6 +777,7 @@ impl Solver {
             GradientModel::Koshizuka => ops.pressure_gradient(i, &pressure),
             GradientModel::Symmetric => ops.pressure_gradient_symmetric(i, &pressure),
             GradientModel::Corrected => ops.pressure_gradient_corrected(i, &pressure),
+            GradientModel::PairSum => ops.pressure_gradient_pair_sum(i, &pressure),
         };
         let correction: Vec<Vec2> = (0..n_f)
             .into_par_iter()

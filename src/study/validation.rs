@@ -70,6 +70,13 @@ pub fn variants() -> Vec<Variant> {
             },
         ),
         v(
+            "improved+pair-sum-gradient",
+            SchemeOptions {
+                gradient: GradientModel::PairSum,
+                ..improved
+            },
+        ),
+        v(
             "improved+corrected-divergence",
             SchemeOptions {
                 source: SourceModel::Mixed {
