@@ -584,6 +584,7 @@ pub fn fluid_pressure_near(s: &Solver, point: Vec2, rho_g: f64) -> f64 {
         .map(|(i, x)| (i, x, (x - point).norm()))
         .filter(|(_, _, r)| *r < re)
         .fold((0.0, 0.0), |(sum, weight), (i, x, r)| {
+            // The kernel is singular at r = 0: a particle right on the point would be all.
             let w = crate::mps::kernel::weight(r.max(0.3 * s.spacing()), re);
             (
                 sum + w * (pressure[i] + rho_g * (x.y - point.y)),
