@@ -10,9 +10,10 @@
 //! changes of the number of free-surface particles. The numbers are quoted in docs/validation.md.
 
 use mps_tank::mps::{Solver, SolverSettings, Vec2};
+use mps_tank::study::signal::mean;
 use mps_tank::study::validation::{
     NOISE_END, NOISE_FROM, NOISE_SAMPLE, fluid_pressure_near, noise_and_amplitude, noise_scene,
-    variant,
+    smooth_and_residual, variant,
 };
 
 /// Points in the fluid (tank frame, m): a column 3 cm from the left wall, below the sensor to
@@ -130,10 +131,7 @@ impl Trace {
     fn report(&self) {
         let n = self.time.len();
         let dt = (self.time[n - 1] - self.time[0]) / (n - 1) as f64;
-        let half = (0.05 / dt).round() as usize;
-        let residual: Vec<f64> = (half..n - half)
-            .map(|k| self.sensor[k] - mean(&self.sensor[k - half..=k + half]))
-            .collect();
+        let (_, residual) = smooth_and_residual(&self.sensor, dt);
         let total: f64 = residual.iter().map(|r| r * r).sum::<f64>() / residual.len() as f64;
         println!(
             "wall sensor at every sub-step ({n} sub-steps of {:.3} ms): residual {:.1} Pa RMS, by band:",
@@ -159,10 +157,6 @@ impl Trace {
             correlation(&jumps, &changes)
         );
     }
-}
-
-fn mean(v: &[f64]) -> f64 {
-    v.iter().sum::<f64>() / v.len() as f64
 }
 
 /// Power of `x` (sampled every `dt`, Hann-windowed) in each of `BANDS`, by a plain DFT: a few

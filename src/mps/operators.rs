@@ -129,16 +129,10 @@ impl Operators<'_> {
             }
         }
         let n0 = self.lattice.n0;
-        let c = c / n0;
-        // Full lattice: C = I / D; accept only a well-conditioned, not too deficient matrix.
-        let (det, tr) = (c.determinant(), c.trace());
-        if det > 0.05
-            && tr > 0.4
-            && let Some(inv) = c.try_inverse()
-        {
-            return inv * (g / n0);
+        match well_conditioned_inverse(c / n0) {
+            Some(inv) => inv * (g / n0),
+            None => self.pressure_gradient(i, p),
         }
-        self.pressure_gradient(i, p)
     }
 
     /// Laplacian of a scalar: (2D / (lambda n0)) sum_j (phi_j - phi_i) w, over all neighbours
@@ -184,15 +178,10 @@ impl Operators<'_> {
             g += (r_ij * (u[j] - u[i]).transpose()) * k;
         }
         let n0 = self.lattice.n0;
-        let c = c / n0;
-        let (det, tr) = (c.determinant(), c.trace());
-        if det > 0.05
-            && tr > 0.4
-            && let Some(inv) = c.try_inverse()
-        {
-            return (inv * (g / n0)).trace();
+        match well_conditioned_inverse(c / n0) {
+            Some(inv) => (inv * (g / n0)).trace(),
+            None => self.divergence(i, u),
         }
-        self.divergence(i, u)
     }
 
     /// Rate of the number density, (1/n0) Dn_i/Dt = (1/n0) sum_j (dw/dr) (u_j - u_i) . r_ij / r
@@ -218,6 +207,17 @@ impl Operators<'_> {
 #[inline]
 fn laplacian_coefficient(lattice: &LatticeConstants) -> f64 {
     2.0 * DIM as f64 / (lattice.lambda * lattice.n0)
+}
+
+/// The inverse of a correction matrix C = (1/n0) sum w r r^T / r^2 (I / D on a full lattice),
+/// if it is well-conditioned and not too deficient; None where the neighbourhood is too sparse
+/// for a first-order correction.
+fn well_conditioned_inverse(c: Matrix2<f64>) -> Option<Matrix2<f64>> {
+    if c.determinant() > 0.05 && c.trace() > 0.4 {
+        c.try_inverse()
+    } else {
+        None
+    }
 }
 
 /// [`Operators::laplacian_vector`] straight from a skin list at `position`, without a pair

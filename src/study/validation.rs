@@ -555,16 +555,22 @@ fn pressure_noise(settings: SolverSettings, l0: f64) -> Result<CaseResult, Strin
     Ok(result(rms / amplitude, end, wall, &solver, detail))
 }
 
-/// Residual RMS of a signal sampled every `dt` about its centred 0.1 s moving average (the
-/// smooth part), and half the smooth part's range; the edges (half a window) are dropped.
-pub fn noise_and_amplitude(p: &[f64], dt: f64) -> (f64, f64) {
+/// A signal sampled every `dt` split into its centred 0.1 s moving average (the smooth part)
+/// and the residual about it; the edges (half a window) are dropped.
+pub fn smooth_and_residual(p: &[f64], dt: f64) -> (Vec<f64>, Vec<f64>) {
     let half = (0.05 / dt).round() as usize;
-    let (mut smooth, mut residual) = (Vec::new(), Vec::new());
-    for k in half..p.len() - half {
-        let m = mean(&p[k - half..=k + half]);
-        smooth.push(m);
-        residual.push(p[k] - m);
-    }
+    (half..p.len() - half)
+        .map(|k| {
+            let m = mean(&p[k - half..=k + half]);
+            (m, p[k] - m)
+        })
+        .unzip()
+}
+
+/// Residual RMS of a signal sampled every `dt` about its smooth part
+/// ([`smooth_and_residual`]), and half the smooth part's range.
+pub fn noise_and_amplitude(p: &[f64], dt: f64) -> (f64, f64) {
+    let (smooth, residual) = smooth_and_residual(p, dt);
     let rms = (residual.iter().map(|r| r * r).sum::<f64>() / residual.len() as f64).sqrt();
     let (lo, hi) = smooth
         .iter()
