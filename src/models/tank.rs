@@ -167,7 +167,7 @@ pub fn model_info() -> ModelInfo {
             VR_PAIR_COLLISION,
             "1",
             0.0,
-            "Dynamic particle collision (Jandaghian et al. 2021): onset distance in spacings below which approaching particle pairs share their approach, 1 as published (0: off). The companion of solver.sound_speed for impact loads (see there); alone it lowers the pressure noise of smooth sloshing from 15 % to 10 % but shortens the first sloshing period by 3.4 % (docs/validation.md#impact-pressures)",
+            "Dynamic particle collision (Jandaghian et al. 2021): onset distance in spacings below which approaching particle pairs share their approach, 1 as published (0: the scheme's own, none in both; -1: none). The companion of solver.sound_speed for impact loads (see there); alone it lowers the pressure noise of smooth sloshing from 15 % to 10 % but shortens the first sloshing period by 3.4 % (docs/validation.md#impact-pressures)",
         ),
         Variable::real_parameter(
             "solver.kernel_radius",

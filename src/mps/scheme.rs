@@ -51,7 +51,7 @@ pub enum SourceModel {
     /// noise in smooth sloshing 16.4 % against 15-16 % with the plain divergence
     /// (docs/validation.md): the noise is not the divergence model's first-order error.
     Mixed {
-        relaxation: f64,
+        relaxation: Relaxation,
         corrected_divergence: bool,
     },
     /// (1/n0)(Dn*/Dt)/dt with the kernel's derivative (higher-order source, HS: Khayyer &
@@ -64,6 +64,32 @@ pub enum SourceModel {
         relaxation: f64,
         error_compensation: bool,
     },
+}
+
+/// The share of the density deviation the Mixed source feeds back in one sub-step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Relaxation {
+    /// The same share every sub-step (Tanaka & Masunaga 2010's fixed gamma). The deviation then
+    /// decays over dt / share, a time that changes with the sub-step: an FMU stepped at 1 ms and
+    /// at 10 ms takes different sub-steps and holds a slightly different compression.
+    PerSubStep(f64),
+    /// A share dt / tau, so that the deviation decays over the fixed time tau \[s\] whatever the
+    /// sub-step: the source becomes (-div u + deviation / tau) / dt, a velocity divergence that
+    /// returns the density to n0 in tau. With the 2.6 l0 kernel and the pair collision, tau =
+    /// 0.02 s (0.05 at a 1 ms sub-step) brings the 1 ms against 10 ms communication-step check
+    /// from 3.67 to 2.77 % of hydrostatic; at 3.1 l0 it raises the pressure noise from 3.3 to
+    /// 5.2 % (docs/validation.md#a-density-feedback-with-a-fixed-time-constant).
+    TimeConstant(f64),
+}
+
+impl Relaxation {
+    /// The share for a sub-step dt, at most the whole deviation.
+    pub fn per_sub_step(self, dt: f64) -> f64 {
+        match self {
+            Relaxation::PerSubStep(share) => share,
+            Relaxation::TimeConstant(tau) => (dt / tau).min(1.0),
+        }
+    }
 }
 
 /// All switches of a scheme; the chart and stability scripts toggle them one at a time.
@@ -142,7 +168,7 @@ impl SchemeOptions {
             gradient: GradientModel::Koshizuka,
             laplacian: LaplacianModel::Koshizuka,
             source: SourceModel::Mixed {
-                relaxation: 0.05,
+                relaxation: Relaxation::PerSubStep(0.05),
                 corrected_divergence: false,
             },
             shifting: 8.0,
@@ -164,10 +190,17 @@ impl SchemeOptions {
     }
 
     /// These options with the dynamic particle collision a user sets: its onset distance in
-    /// spacings, where 0 means none; an onset outside (0.5, 1] is kept for validation to refuse.
+    /// spacings, where 0 means the scheme's own and [`NO_PAIR_COLLISION`] none; any other
+    /// onset outside (0.5, 1] is kept for validation to refuse.
     pub fn with_pair_collision(self, onset: f64) -> Self {
         Self {
-            pair_collision: (onset != 0.0).then_some(PairCollision { onset }),
+            pair_collision: if onset == 0.0 {
+                self.pair_collision
+            } else if onset == NO_PAIR_COLLISION {
+                None
+            } else {
+                Some(PairCollision { onset })
+            },
             ..self
         }
     }
@@ -198,6 +231,9 @@ impl SchemeOptions {
         }
     }
 }
+
+/// The pair-collision onset a user sets for no collision at all (0 keeps the scheme's own).
+pub const NO_PAIR_COLLISION: f64 = -1.0;
 
 /// Kernel radii a scene may use, in spacings. At 2 the lattice ring at 2 spacings sits on the
 /// kernel's edge with no weight, leaving 8 neighbours; above 3.1 the wall layer, which carries
@@ -247,3 +283,48 @@ pub const ACCELERATION_DT: f64 = 0.03;
 /// smaller and safer steps, above it larger and faster ones, until the scheme breaks (the
 /// stability map, scripts/stability, shows where).
 pub const REFERENCE_COURANT: f64 = 0.2;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_pair_collision_of_zero_keeps_the_schemes_own_and_minus_one_removes_it() {
+        let own = SchemeOptions {
+            pair_collision: Some(PairCollision { onset: 1.0 }),
+            ..SchemeOptions::improved()
+        };
+        assert_eq!(
+            own.with_pair_collision(0.0).pair_collision,
+            own.pair_collision
+        );
+        assert_eq!(
+            own.with_pair_collision(NO_PAIR_COLLISION).pair_collision,
+            None
+        );
+        assert_eq!(
+            own.with_pair_collision(0.8).pair_collision,
+            Some(PairCollision { onset: 0.8 })
+        );
+        // Nonsense stays for validation to refuse, not silently "none".
+        assert_eq!(
+            own.with_pair_collision(-0.5).pair_collision,
+            Some(PairCollision { onset: -0.5 })
+        );
+    }
+
+    #[test]
+    fn a_time_constant_feeds_back_the_same_deviation_per_second_at_any_sub_step() {
+        let tau = Relaxation::TimeConstant(0.02);
+        for dt in [1e-4, 1e-3, 5e-3] {
+            // share / dt is the feedback rate; it must not depend on dt.
+            assert!((tau.per_sub_step(dt) / dt - 50.0).abs() < 1e-9);
+        }
+        assert_eq!(
+            tau.per_sub_step(1.0),
+            1.0,
+            "never more than the whole deviation"
+        );
+        assert_eq!(Relaxation::PerSubStep(0.05).per_sub_step(1e-3), 0.05);
+    }
+}

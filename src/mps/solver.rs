@@ -714,7 +714,7 @@ impl Solver {
                     } else {
                         ops.divergence(i, &velocity)
                     };
-                    -divergence / dt + relaxation * deviation / (dt * dt)
+                    -divergence / dt + relaxation.per_sub_step(dt) * deviation / (dt * dt)
                 }
                 SourceModel::HigherOrder {
                     relaxation,
@@ -1077,8 +1077,9 @@ fn validate_settings(s: &SolverSettings) -> Result<(), SceneError> {
         return bad(
             "solver.pair_collision",
             format!(
-                "onset must be in (0.5, 1] spacings (0 = off): below half a spacing the weight \
-                 is undefined, above one it acts on the lattice's own pairs; got {}",
+                "onset must be in (0.5, 1] spacings (0 = the scheme's own, -1 = none): below \
+                 half a spacing the weight is undefined, above one it acts on the lattice's own \
+                 pairs; got {}",
                 c.onset
             ),
         );

@@ -72,7 +72,8 @@ struct SolverSection {
     /// Artificial sound speed [m/s]; 0 or absent: water's own compressibility.
     #[serde(default)]
     sound_speed: f64,
-    /// Onset of the dynamic particle collision in spacings; 0 or absent: off.
+    /// Onset of the dynamic particle collision in spacings; 0 or absent: the scheme's own;
+    /// -1: none.
     #[serde(default)]
     pair_collision: f64,
     /// Kernel radius in spacings; 0 or absent: the scheme's own.

@@ -5,7 +5,7 @@ use super::martin_moyce;
 use super::signal::{fit_damped_period, mean};
 use super::spheric10;
 use crate::mps::kinematics::{AtRest, Harmonic};
-use crate::mps::scheme::{GradientModel, LaplacianModel, PairCollision, SourceModel};
+use crate::mps::scheme::{GradientModel, LaplacianModel, PairCollision, Relaxation, SourceModel};
 use crate::mps::{
     SceneConfig, SchemeOptions, Solver, SolverSettings, TankKinematics, TankMotion, TankPose, Vec2,
 };
@@ -124,6 +124,19 @@ pub fn variants() -> Vec<Variant> {
             },
         ),
         v(
+            "improved+radius-2.6+pair-collision+feedback-time+compressed-density",
+            SchemeOptions {
+                kernel_radius: 2.6,
+                pair_collision: Some(PairCollision { onset: 1.0 }),
+                source: SourceModel::Mixed {
+                    relaxation: Relaxation::TimeConstant(0.02),
+                    corrected_divergence: false,
+                },
+                density_follows_compression: true,
+                ..improved
+            },
+        ),
+        v(
             "improved+radius-2.6+pair-collision+sound-speed-10",
             SchemeOptions {
                 kernel_radius: 2.6,
@@ -153,6 +166,20 @@ pub fn variants() -> Vec<Variant> {
                 pair_collision: Some(PairCollision { onset: 1.0 }),
                 sound_speed: Some(10.0),
                 density_follows_compression: true,
+                ..improved
+            },
+        ),
+        v(
+            "improved+pair-collision+sound-speed-10+feedback-time",
+            SchemeOptions {
+                pair_collision: Some(PairCollision { onset: 1.0 }),
+                sound_speed: Some(10.0),
+                source: SourceModel::Mixed {
+                    relaxation: Relaxation::TimeConstant(0.02),
+                    corrected_divergence: false,
+                },
+                kernel_radius: 2.1,
+                density_follows_compression: false,
                 ..improved
             },
         ),
@@ -200,7 +227,7 @@ pub fn variants() -> Vec<Variant> {
             "improved+corrected-divergence",
             SchemeOptions {
                 source: SourceModel::Mixed {
-                    relaxation: 0.05,
+                    relaxation: Relaxation::PerSubStep(0.05),
                     corrected_divergence: true,
                 },
                 ..improved
