@@ -17,6 +17,9 @@
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
     </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
     <Unit name="m2/s">
       <BaseUnit m="2" s="-1"/>
     </Unit>
@@ -105,6 +108,9 @@
     </ScalarVariable>
     <ScalarVariable name="solver.kernel_radius" valueReference="20" description="Effective radius of the particle interactions in spacings, 2.1 to 3.1 (0: the scheme&apos;s own, 2.1). With solver.pair_collision 1, 2.6 (20 neighbours instead of 12) lowers the pressure noise of smooth sloshing from 15 % to 3.7 % for about 1.3 times the cost of a sub-step, and 3.1 (28 neighbours) to 3.3 % for 1.7-1.9 times; not for impact peaks (with the impact settings SPHERIC 10&apos;s first impact comes out 1.6-2.1 sd high at 2.6, and its second 2.7 times the experiment&apos;s mean at depth / 20 at 3.1; docs/validation.md#pressure-noise)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.density_feedback_time" valueReference="21" description="Time over which the density feedback returns the liquid to its rest density (0: the scheme&apos;s own, a fixed share of the deviation per sub-step, 0.05 in the improved scheme and 0.2 in the standard, so that its time follows the sub-step). With solver.kernel_radius 2.6 and solver.pair_collision 1, 0.02 s makes the 0.1 s mean pressures of 1 ms and 10 ms communication steps agree within 2.8 % of hydrostatic (3.7 % with the fixed share); not for impact peaks (with the impact settings SPHERIC 10&apos;s first impact comes out 1.9 sd high at depth / 20, against 0.6 sd with the fixed share; docs/validation.md#a-density-feedback-with-a-fixed-time-constant)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="solver.threads" valueReference="14" description="Worker threads of this instance (0 = one per core); results are bit-identical for a given count" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0"/>
@@ -334,7 +340,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="52"/>
       <Unknown index="53"/>
       <Unknown index="54"/>
       <Unknown index="55"/>
@@ -374,9 +379,9 @@
       <Unknown index="89"/>
       <Unknown index="90"/>
       <Unknown index="91"/>
+      <Unknown index="92"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="52"/>
       <Unknown index="53"/>
       <Unknown index="54"/>
       <Unknown index="55"/>
@@ -416,6 +421,7 @@
       <Unknown index="89"/>
       <Unknown index="90"/>
       <Unknown index="91"/>
+      <Unknown index="92"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -14,6 +14,9 @@ const VR_DEPTH: u32 = 4;
 const VR_MOTION_X: u32 = 200;
 const VR_FORCE_X: u32 = 330;
 const VR_THREADS: u32 = 14;
+const VR_PAIR_COLLISION: u32 = 19;
+const VR_KERNEL_RADIUS: u32 = 20;
+const VR_DENSITY_FEEDBACK_TIME: u32 = 21;
 
 type Instantiate = unsafe extern "C" fn(
     *const c_char,
@@ -126,9 +129,21 @@ fn instantiate(fmu: &Fmu, cb: &Fmi2CallbackFunctions, guid: &str) -> Fmi2Compone
 }
 
 fn initialised(fmu: &Fmu, cb: &Fmi2CallbackFunctions) -> Fmi2Component {
+    initialised_with(fmu, cb, &[])
+}
+
+/// An instance initialised with these Real parameters (value reference, value) set first.
+fn initialised_with(
+    fmu: &Fmu,
+    cb: &Fmi2CallbackFunctions,
+    parameters: &[(u32, f64)],
+) -> Fmi2Component {
     let c = instantiate(fmu, cb, GUID);
     assert!(!c.is_null());
     unsafe {
+        for (vr, value) in parameters {
+            assert_eq!(fmu.sym::<SetReal>("fmi2SetReal")(c, vr, 1, value), OK);
+        }
         assert_eq!(
             fmu.sym::<Setup>("fmi2SetupExperiment")(c, 0, 0.0, 0.0, 0, 0.0),
             OK
@@ -339,10 +354,11 @@ fn sway_at_step(
     cb: &Fmi2CallbackFunctions,
     h: f64,
     with_derivatives: bool,
+    parameters: &[(u32, f64)],
 ) -> (Vec<f64>, Vec<f64>, f64) {
     type SetDer =
         unsafe extern "C" fn(Fmi2Component, *const u32, usize, *const c_int, *const f64) -> c_int;
-    let c = initialised(fmu, cb);
+    let c = initialised_with(fmu, cb, parameters);
     let (amp, w) = (0.01, 2.0 * std::f64::consts::PI / 1.2);
     let steps = (1.0 / h).round() as usize;
     let per_window = (0.1 / h).round() as usize;
@@ -388,12 +404,31 @@ fn sway_at_step(
 
 #[test]
 fn one_and_ten_millisecond_steps_give_the_same_pressures() {
+    steps_agree("default", &[]);
+}
+
+/// The quiet setting of the README's choice table: the 2.6 l0 kernel and the pair collision
+/// with the density feedback's time constant, without which its 1 ms and 10 ms runs take
+/// different feedbacks (3.67 % apart; docs/validation.md#a-density-feedback-with-a-fixed-time-constant).
+#[test]
+fn one_and_ten_millisecond_steps_give_the_same_pressures_in_the_quiet_setting() {
+    steps_agree(
+        "quiet",
+        &[
+            (VR_KERNEL_RADIUS, 2.6),
+            (VR_PAIR_COLLISION, 1.0),
+            (VR_DENSITY_FEEDBACK_TIME, 0.02),
+        ],
+    );
+}
+
+fn steps_agree(setting: &str, parameters: &[(u32, f64)]) {
     let fmu = Fmu::load();
     let sink = Mutex::new(Vec::new());
     let cb = callbacks(&sink);
     for with_derivatives in [false, true] {
-        let (p1, f1, m1) = sway_at_step(&fmu, &cb, 0.001, with_derivatives);
-        let (p10, f10, m10) = sway_at_step(&fmu, &cb, 0.01, with_derivatives);
+        let (p1, f1, m1) = sway_at_step(&fmu, &cb, 0.001, with_derivatives, parameters);
+        let (p10, f10, m10) = sway_at_step(&fmu, &cb, 0.01, with_derivatives, parameters);
         let hydro = 1000.0 * 9.81 * (0.3 - 0.05);
         let dp = p1
             .iter()
@@ -412,7 +447,7 @@ fn one_and_ten_millisecond_steps_give_the_same_pressures() {
             .map(|(a, b)| (a - b).abs())
             .fold(0.0, f64::max);
         println!(
-            "derivatives {with_derivatives}: window-mean pressure differs by {:.2} % of hydrostatic, force by {:.1} % of its amplitude {amp:.2} N, mean 10 ms peak {m1:.0} vs {m10:.0} Pa",
+            "{setting}, derivatives {with_derivatives}: window-mean pressure differs by {:.2} % of hydrostatic, force by {:.1} % of its amplitude {amp:.2} N, mean 10 ms peak {m1:.0} vs {m10:.0} Pa",
             100.0 * dp / hydro,
             100.0 * df / amp
         );

@@ -40,6 +40,7 @@ const VR_THREADS: u32 = 14;
 const VR_SOUND_SPEED: u32 = 18;
 const VR_PAIR_COLLISION: u32 = 19;
 const VR_KERNEL_RADIUS: u32 = 20;
+const VR_DENSITY_FEEDBACK_TIME: u32 = 21;
 /// Most worker threads an instance may ask for.
 const MAX_THREADS: i32 = 256;
 const VR_SENSOR_POS: u32 = 100; // sensor[k].x = 100 + 2(k-1), .z = 101 + 2(k-1)
@@ -175,6 +176,13 @@ pub fn model_info() -> ModelInfo {
             "1",
             0.0,
             "Effective radius of the particle interactions in spacings, 2.1 to 3.1 (0: the scheme's own, 2.1). With solver.pair_collision 1, 2.6 (20 neighbours instead of 12) lowers the pressure noise of smooth sloshing from 15 % to 3.7 % for about 1.3 times the cost of a sub-step, and 3.1 (28 neighbours) to 3.3 % for 1.7-1.9 times; not for impact peaks (with the impact settings SPHERIC 10's first impact comes out 1.6-2.1 sd high at 2.6, and its second 2.7 times the experiment's mean at depth / 20 at 3.1; docs/validation.md#pressure-noise)",
+        ),
+        Variable::real_parameter(
+            "solver.density_feedback_time",
+            VR_DENSITY_FEEDBACK_TIME,
+            "s",
+            0.0,
+            "Time over which the density feedback returns the liquid to its rest density (0: the scheme's own, a fixed share of the deviation per sub-step, 0.05 in the improved scheme and 0.2 in the standard, so that its time follows the sub-step). With solver.kernel_radius 2.6 and solver.pair_collision 1, 0.02 s makes the 0.1 s mean pressures of 1 ms and 10 ms communication steps agree within 2.8 % of hydrostatic (3.7 % with the fixed share); not for impact peaks (with the impact settings SPHERIC 10's first impact comes out 1.9 sd high at depth / 20, against 0.6 sd with the fixed share; docs/validation.md#a-density-feedback-with-a-fixed-time-constant)",
         ),
         Variable::integer_parameter(
             "solver.threads",
@@ -386,6 +394,7 @@ pub fn model_info() -> ModelInfo {
             unit("kg", 1, 0, 0, 0),
             unit("kg/m3", 1, -3, 0, 0),
             unit("m/s", 0, 1, -1, 0),
+            unit("s", 0, 0, 1, 0),
             unit("m2/s", 0, 2, -1, 0),
             unit("m/s2", 0, 1, -2, 0),
             unit("Pa", 1, -1, -2, 0),
@@ -449,9 +458,11 @@ pub struct MpsTank {
     courant: f64,
     /// Artificial sound speed \[m/s\]; 0: none.
     sound_speed: f64,
-    /// Onset of the dynamic particle collision in spacings; 0: off.
+    /// Onset of the dynamic particle collision in spacings; 0: the scheme's own, -1: none.
     pair_collision: f64,
     kernel_radius: f64,
+    /// Time constant of the density feedback \[s\]; 0: the scheme's own.
+    density_feedback_time: f64,
     threads: i32,
     input: [f64; 3],
     /// First and second derivatives set for the next step (None = not given).
@@ -485,6 +496,7 @@ impl MpsTank {
             sound_speed: 0.0,
             pair_collision: 0.0,
             kernel_radius: 0.0,
+            density_feedback_time: 0.0,
             threads: 0,
             input: [0.0; 3],
             derivative: [[None; 2]; 3],
@@ -551,7 +563,8 @@ impl MpsTank {
             scheme: SchemeOptions::of(scheme)
                 .with_sound_speed(self.sound_speed)
                 .with_pair_collision(self.pair_collision)
-                .with_kernel_radius(self.kernel_radius),
+                .with_kernel_radius(self.kernel_radius)
+                .with_density_feedback_time(self.density_feedback_time),
             courant: self.courant,
             threads: self.threads.max(0) as usize,
             ..Default::default()
@@ -637,6 +650,7 @@ impl CoSimModel for MpsTank {
             VR_SOUND_SPEED => self.sound_speed,
             VR_PAIR_COLLISION => self.pair_collision,
             VR_KERNEL_RADIUS => self.kernel_radius,
+            VR_DENSITY_FEEDBACK_TIME => self.density_feedback_time,
             VR_DAMPING => self.damping,
             r if (VR_SENSOR_POS..VR_SENSOR_POS + 2 * N_SENSORS as u32).contains(&r) => {
                 let at = self.sensor_position(((r - VR_SENSOR_POS) / 2) as usize);
@@ -683,6 +697,7 @@ impl CoSimModel for MpsTank {
             VR_SOUND_SPEED => self.sound_speed = value,
             VR_PAIR_COLLISION => self.pair_collision = value,
             VR_KERNEL_RADIUS => self.kernel_radius = value,
+            VR_DENSITY_FEEDBACK_TIME => self.density_feedback_time = value,
             VR_DAMPING => self.damping = value,
             r if (VR_SENSOR_POS..VR_SENSOR_POS + 2 * N_SENSORS as u32).contains(&r) => {
                 let k = ((r - VR_SENSOR_POS) / 2) as usize;

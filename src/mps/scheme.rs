@@ -43,7 +43,7 @@ pub enum LaplacianModel {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum SourceModel {
     /// gamma (n* - n0) / (n0 dt^2): density deviation only (Koshizuka & Oka 1996).
-    Density { relaxation: f64 },
+    Density { relaxation: Relaxation },
     /// -(div u*)/dt + gamma (n* - n0)/(n0 dt^2): velocity divergence with a weak density
     /// feedback (Tanaka & Masunaga 2010). With `corrected_divergence` the divergence carries the
     /// first-order correction matrix ([`Operators::divergence_corrected`](super::operators::Operators::divergence_corrected)),
@@ -61,12 +61,12 @@ pub enum SourceModel {
     /// the rate), added to the fixed `relaxation` d/dt^2. Measured and not used: pressure noise
     /// in smooth sloshing 49 % (47.5 % with ECS) against Mixed's 16 % (docs/validation.md).
     HigherOrder {
-        relaxation: f64,
+        relaxation: Relaxation,
         error_compensation: bool,
     },
 }
 
-/// The share of the density deviation the Mixed source feeds back in one sub-step.
+/// The share of the density deviation a source feeds back in one sub-step.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Relaxation {
     /// The same share every sub-step (Tanaka & Masunaga 2010's fixed gamma). The deviation then
@@ -153,7 +153,9 @@ impl SchemeOptions {
         Self {
             gradient: GradientModel::Koshizuka,
             laplacian: LaplacianModel::Koshizuka,
-            source: SourceModel::Density { relaxation: 0.2 },
+            source: SourceModel::Density {
+                relaxation: Relaxation::PerSubStep(0.2),
+            },
             shifting: 0.0,
             compressibility: 4.5e-10,
             sound_speed: None,
@@ -202,6 +204,42 @@ impl SchemeOptions {
                 Some(PairCollision { onset })
             },
             ..self
+        }
+    }
+
+    /// These options with the density feedback's time constant a user sets \[s\], where 0 means
+    /// the scheme's own (a fixed share per sub-step); a value that is not positive and finite
+    /// is kept for validation to refuse.
+    pub fn with_density_feedback_time(self, tau: f64) -> Self {
+        if tau == 0.0 {
+            return self;
+        }
+        let relaxation = Relaxation::TimeConstant(tau);
+        let source = match self.source {
+            SourceModel::Density { .. } => SourceModel::Density { relaxation },
+            SourceModel::Mixed {
+                corrected_divergence,
+                ..
+            } => SourceModel::Mixed {
+                relaxation,
+                corrected_divergence,
+            },
+            SourceModel::HigherOrder {
+                error_compensation, ..
+            } => SourceModel::HigherOrder {
+                relaxation,
+                error_compensation,
+            },
+        };
+        Self { source, ..self }
+    }
+
+    /// The density feedback's relaxation, whatever the source.
+    pub fn relaxation(&self) -> Relaxation {
+        match self.source {
+            SourceModel::Density { relaxation }
+            | SourceModel::Mixed { relaxation, .. }
+            | SourceModel::HigherOrder { relaxation, .. } => relaxation,
         }
     }
 
@@ -311,6 +349,23 @@ mod tests {
             own.with_pair_collision(-0.5).pair_collision,
             Some(PairCollision { onset: -0.5 })
         );
+    }
+
+    #[test]
+    fn a_density_feedback_time_of_zero_keeps_the_schemes_own_share() {
+        for own in [SchemeOptions::standard(), SchemeOptions::improved()] {
+            assert_eq!(own.with_density_feedback_time(0.0), own);
+            let timed = own.with_density_feedback_time(0.02);
+            assert_eq!(timed.relaxation(), Relaxation::TimeConstant(0.02));
+            assert_eq!(
+                SchemeOptions {
+                    source: own.source,
+                    ..timed
+                },
+                own,
+                "only the feedback changes"
+            );
+        }
     }
 
     #[test]

@@ -26,7 +26,7 @@ use super::pressure::pcg::{self, Preconditioner};
 use super::pressure::reuse::FrozenMultigrid;
 use super::pressure::{self, NOT_UNKNOWN};
 use super::scene::{ParticleLayout, SceneConfig, SceneError};
-use super::scheme::{self, GradientModel, SchemeOptions, SourceModel};
+use super::scheme::{self, GradientModel, Relaxation, SchemeOptions, SourceModel};
 use super::sensor::Sensor;
 use super::{DIM, Vec2};
 use rayon::prelude::*;
@@ -529,8 +529,14 @@ impl Solver {
         if self.scene.viscosity > 0.0 {
             dt = dt.min(0.2 * l0 * l0 / self.scene.viscosity);
         }
+        // The bulk compresses by g dt^2 / (share l0) before its pressure holds it: with a share
+        // dt / tau that is g dt tau / l0.
         if let SourceModel::Density { relaxation } = self.settings.scheme.source {
-            dt = dt.min((scheme::MAX_COMPRESSION * relaxation * l0 / self.scene.gravity).sqrt());
+            let limit = scheme::MAX_COMPRESSION * l0 / self.scene.gravity;
+            dt = dt.min(match relaxation {
+                Relaxation::PerSubStep(share) => (limit * share).sqrt(),
+                Relaxation::TimeConstant(tau) => limit / tau,
+            });
         }
         let scale = self.settings.courant / scheme::REFERENCE_COURANT;
         dt = dt.min(scale * scheme::ACCELERATION_DT * (l0 / accel).sqrt());
@@ -704,7 +710,9 @@ impl Solver {
             // the deep fluid as an error and over-pressures it).
             let deviation = (density_number[i] - n0) / n0 - kappa_alpha * p.pressure[i];
             match opts.source {
-                SourceModel::Density { relaxation } => relaxation * deviation / (dt * dt),
+                SourceModel::Density { relaxation } => {
+                    relaxation.per_sub_step(dt) * deviation / (dt * dt)
+                }
                 SourceModel::Mixed {
                     relaxation,
                     corrected_divergence,
@@ -725,7 +733,7 @@ impl Solver {
                     // scale of the Laplacian it is balanced against.
                     let rate =
                         ops.number_density_rate(i, &velocity) / self.lattice.compression_response;
-                    let mut feedback = relaxation * deviation / (dt * dt);
+                    let mut feedback = relaxation.per_sub_step(dt) * deviation / (dt * dt);
                     if error_compensation {
                         feedback +=
                             deviation.abs() * rate / dt + (rate * dt).abs() * deviation / (dt * dt);
@@ -1082,6 +1090,14 @@ fn validate_settings(s: &SolverSettings) -> Result<(), SceneError> {
                  pairs; got {}",
                 c.onset
             ),
+        );
+    }
+    if let Relaxation::TimeConstant(tau) = s.scheme.relaxation()
+        && !(tau.is_finite() && tau > 0.0)
+    {
+        return bad(
+            "solver.density_feedback_time",
+            format!("must be a positive time in s (0 = the scheme's own), got {tau}"),
         );
     }
     let (lo, hi) = scheme::KERNEL_RADIUS_RANGE;

@@ -79,6 +79,9 @@ struct SolverSection {
     /// Kernel radius in spacings; 0 or absent: the scheme's own.
     #[serde(default)]
     kernel_radius: f64,
+    /// Time constant of the density feedback [s]; 0 or absent: the scheme's own.
+    #[serde(default)]
+    density_feedback_time: f64,
 }
 
 impl Default for SolverSection {
@@ -90,6 +93,7 @@ impl Default for SolverSection {
             sound_speed: 0.0,
             pair_collision: 0.0,
             kernel_radius: 0.0,
+            density_feedback_time: 0.0,
         }
     }
 }
@@ -236,7 +240,8 @@ impl Study {
             scheme: SchemeOptions::of(scheme)
                 .with_sound_speed(f.solver.sound_speed)
                 .with_pair_collision(f.solver.pair_collision)
-                .with_kernel_radius(f.solver.kernel_radius),
+                .with_kernel_radius(f.solver.kernel_radius)
+                .with_density_feedback_time(f.solver.density_feedback_time),
             courant: f.solver.courant,
             ..Default::default()
         };

@@ -237,7 +237,7 @@ pub fn variants() -> Vec<Variant> {
             "improved+higher-order-source",
             SchemeOptions {
                 source: SourceModel::HigherOrder {
-                    relaxation: 0.05,
+                    relaxation: Relaxation::PerSubStep(0.05),
                     error_compensation: false,
                 },
                 ..improved
@@ -247,7 +247,7 @@ pub fn variants() -> Vec<Variant> {
             "improved+error-compensating-source",
             SchemeOptions {
                 source: SourceModel::HigherOrder {
-                    relaxation: 0.05,
+                    relaxation: Relaxation::PerSubStep(0.05),
                     error_compensation: true,
                 },
                 ..improved

@@ -145,6 +145,7 @@ def test_a_probe_outside_the_tank_is_refused_by_name():
     ({"solver.sound_speed": 0.5}, "solver.sound_speed"),  # slower than any flow it must carry
     ({"solver.pair_collision": 1.5}, "solver.pair_collision"),  # would act on lattice pairs
     ({"solver.kernel_radius": 4.0}, "solver.kernel_radius"),  # beyond the wall's dummy layers
+    ({"solver.density_feedback_time": -0.02}, "solver.density_feedback_time"),  # negative time
 ])
 def test_a_bad_combination_names_the_parameter_and_its_range(start_values, parameter):
     messages = []
