@@ -36,9 +36,10 @@ from sweep import Runner  # noqa: E402
 FMU = os.path.join(ROOT, "target", "fmu", "MpsTank.fmu")
 COURANT = [0.1, 0.2, 0.3, 0.5, 0.7, 1.0]
 # name: (solver.scheme, further parameters). The third is the quiet setting of the README's
-# choice table (docs/validation.md#pressure-noise).
+# choice table (docs/validation.md#a-density-feedback-with-a-fixed-time-constant).
 SCHEMES = {"standard": (0, {}), "improved": (1, {}),
-           "improved+radius-2.6+pair-collision": (1, {"solver.kernel_radius": 2.6, "solver.pair_collision": 1.0})}
+           "improved+radius-2.6+pair-collision+feedback-time": (1, {"solver.kernel_radius": 2.6, "solver.pair_collision": 1.0,
+                                                                    "solver.density_feedback_time": 0.02})}
 CLUSTER_LIMIT = 0.3
 STEP = 0.01
 
