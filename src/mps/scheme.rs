@@ -58,7 +58,7 @@ pub enum SourceModel {
     /// Gotoh 2009, Coastal Eng. J. 51) and a density feedback; with `error_compensation` also
     /// the error-compensating source (ECS, Khayyer & Gotoh 2011, J. Comput. Phys. 230), whose two
     /// terms scale with the error itself, |d| r/dt + |r dt| d/dt^2 (d the density deviation, r
-    /// the rate), added to the fixed `relaxation` d/dt^2. Measured and not used: pressure noise
+    /// the rate), added to the `relaxation` feedback share d/dt^2. Measured and not used: pressure noise
     /// in smooth sloshing 49 % (47.5 % with ECS) against Mixed's 16 % (docs/validation.md).
     HigherOrder {
         relaxation: Relaxation,
@@ -210,28 +210,17 @@ impl SchemeOptions {
     /// These options with the density feedback's time constant a user sets \[s\], where 0 means
     /// the scheme's own (a fixed share per sub-step); a value that is not positive and finite
     /// is kept for validation to refuse.
-    pub fn with_density_feedback_time(self, tau: f64) -> Self {
-        if tau == 0.0 {
-            return self;
+    pub fn with_density_feedback_time(mut self, tau: f64) -> Self {
+        if tau != 0.0 {
+            match &mut self.source {
+                SourceModel::Density { relaxation }
+                | SourceModel::Mixed { relaxation, .. }
+                | SourceModel::HigherOrder { relaxation, .. } => {
+                    *relaxation = Relaxation::TimeConstant(tau)
+                }
+            }
         }
-        let relaxation = Relaxation::TimeConstant(tau);
-        let source = match self.source {
-            SourceModel::Density { .. } => SourceModel::Density { relaxation },
-            SourceModel::Mixed {
-                corrected_divergence,
-                ..
-            } => SourceModel::Mixed {
-                relaxation,
-                corrected_divergence,
-            },
-            SourceModel::HigherOrder {
-                error_compensation, ..
-            } => SourceModel::HigherOrder {
-                relaxation,
-                error_compensation,
-            },
-        };
-        Self { source, ..self }
+        self
     }
 
     /// The density feedback's relaxation, whatever the source.

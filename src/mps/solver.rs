@@ -701,6 +701,7 @@ impl Solver {
         let alpha = opts.effective_compressibility(sc.density);
         let alpha_over_dt2 = alpha / (dt * dt);
         let kappa_alpha = self.lattice.compression_response * alpha;
+        let share = opts.relaxation().per_sub_step(dt);
         let system = pressure::assemble(&ops, &surface, sc.density, alpha_over_dt2, opts.laplacian);
         clock.lap(&mut profile.assembly);
         let source = |i: usize| -> f64 {
@@ -709,31 +710,29 @@ impl Solver {
             // corrects the departure from that, not from n0 (else it reads the compression of
             // the deep fluid as an error and over-pressures it).
             let deviation = (density_number[i] - n0) / n0 - kappa_alpha * p.pressure[i];
+            let feedback = share * deviation / (dt * dt);
             match opts.source {
-                SourceModel::Density { relaxation } => {
-                    relaxation.per_sub_step(dt) * deviation / (dt * dt)
-                }
+                SourceModel::Density { .. } => feedback,
                 SourceModel::Mixed {
-                    relaxation,
                     corrected_divergence,
+                    ..
                 } => {
                     let divergence = if corrected_divergence {
                         ops.divergence_corrected(i, &velocity)
                     } else {
                         ops.divergence(i, &velocity)
                     };
-                    -divergence / dt + relaxation.per_sub_step(dt) * deviation / (dt * dt)
+                    -divergence / dt + feedback
                 }
                 SourceModel::HigherOrder {
-                    relaxation,
-                    error_compensation,
+                    error_compensation, ..
                 } => {
                     // The lattice sum reads a compression as kappa times its size
                     // (`compression_response`): divided by kappa the rate is -div u on the
                     // scale of the Laplacian it is balanced against.
                     let rate =
                         ops.number_density_rate(i, &velocity) / self.lattice.compression_response;
-                    let mut feedback = relaxation.per_sub_step(dt) * deviation / (dt * dt);
+                    let mut feedback = feedback;
                     if error_compensation {
                         feedback +=
                             deviation.abs() * rate / dt + (rate * dt).abs() * deviation / (dt * dt);

@@ -22,6 +22,10 @@ pub struct Variant {
     pub courant: f64,
 }
 
+/// The density feedback time [s] of the quiet setting (README's choice table), 0.05 of the
+/// deviation at a 1 ms sub-step.
+const QUIET_FEEDBACK_TIME: f64 = 0.02;
+
 pub fn variants() -> Vec<Variant> {
     let standard = SchemeOptions::standard();
     let improved = SchemeOptions::improved();
@@ -128,12 +132,8 @@ pub fn variants() -> Vec<Variant> {
             SchemeOptions {
                 kernel_radius: 2.6,
                 pair_collision: Some(PairCollision { onset: 1.0 }),
-                source: SourceModel::Mixed {
-                    relaxation: Relaxation::TimeConstant(0.02),
-                    corrected_divergence: false,
-                },
                 density_follows_compression: true,
-                ..improved
+                ..improved.with_density_feedback_time(QUIET_FEEDBACK_TIME)
             },
         ),
         v(
@@ -174,13 +174,7 @@ pub fn variants() -> Vec<Variant> {
             SchemeOptions {
                 pair_collision: Some(PairCollision { onset: 1.0 }),
                 sound_speed: Some(10.0),
-                source: SourceModel::Mixed {
-                    relaxation: Relaxation::TimeConstant(0.02),
-                    corrected_divergence: false,
-                },
-                kernel_radius: 2.1,
-                density_follows_compression: false,
-                ..improved
+                ..improved.with_density_feedback_time(QUIET_FEEDBACK_TIME)
             },
         ),
         v(
