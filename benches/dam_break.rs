@@ -4,7 +4,7 @@
 //!
 //! `cargo bench --bench dam_break`; MPS_BENCH_SECONDS shortens the simulated time,
 //! MPS_BENCH_SPACINGS picks the spacings (comma-separated), MPS_BENCH_SCHEMES one scheme
-//! (standard or improved), MPS_BENCH_PRECONDITIONER the PCG preconditioner (ic or amg),
+//! (standard, improved or smooth), MPS_BENCH_PRECONDITIONER the PCG preconditioner (ic or amg),
 //! MPS_BENCH_COURANT the Courant number (default 0.2, the solver's default), MPS_BENCH_TOLERANCE
 //! the PCG tolerance (default the solver's), MPS_BENCH_THREADS the solver's threads (default one
 //! per core). A run that fails (the solver's typed error) prints FAILED
@@ -33,7 +33,7 @@ use common::median_ms;
 
 /// The scheme's name as the rows print it.
 fn label(scheme: PressureScheme) -> String {
-    format!("{scheme:?}").to_lowercase()
+    scheme.name().to_string()
 }
 
 fn main() {
@@ -45,10 +45,15 @@ fn main() {
         .ok()
         .map(|s| s.split(',').filter_map(|x| x.trim().parse().ok()).collect())
         .unwrap_or_else(|| vec![0.02, 0.01]);
-    let schemes: Vec<PressureScheme> = match std::env::var("MPS_BENCH_SCHEMES").as_deref() {
-        Ok("standard") => vec![PressureScheme::Standard],
-        Ok("improved") => vec![PressureScheme::Improved],
-        _ => vec![PressureScheme::Improved, PressureScheme::Standard],
+    let schemes: Vec<PressureScheme> = match std::env::var("MPS_BENCH_SCHEMES") {
+        Ok(name) => vec![PressureScheme::from_name(&name).unwrap_or_else(|| {
+            panic!("MPS_BENCH_SCHEMES: no scheme \"{name}\" (standard, improved or smooth)")
+        })],
+        Err(_) => vec![
+            PressureScheme::Improved,
+            PressureScheme::Smooth,
+            PressureScheme::Standard,
+        ],
     };
     let courant: f64 = std::env::var("MPS_BENCH_COURANT")
         .ok()

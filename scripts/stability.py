@@ -35,11 +35,8 @@ from sweep import Runner  # noqa: E402
 
 FMU = os.path.join(ROOT, "target", "fmu", "MpsTank.fmu")
 COURANT = [0.1, 0.2, 0.3, 0.5, 0.7, 1.0]
-# name: (solver.scheme, further parameters). The third is the quiet setting of the README's
-# choice table (docs/validation.md#a-density-feedback-with-a-fixed-time-constant).
-SCHEMES = {"standard": (0, {}), "improved": (1, {}),
-           "improved+radius-2.6+pair-collision+feedback-time": (1, {"solver.kernel_radius": 2.6, "solver.pair_collision": 1.0,
-                                                                    "solver.density_feedback_time": 0.02})}
+# name: solver.scheme, the three the FMU offers.
+SCHEMES = {"standard": 0, "improved": 1, "smooth": 2}
 CLUSTER_LIMIT = 0.3
 STEP = 0.01
 
@@ -88,8 +85,8 @@ def run_checked(job, fmu_path=FMU):
     fmu.setDebugLogging(True, ["logStatusError"])
     fmu.setupExperiment(startTime=0.0)
     fmu.enterInitializationMode()
-    scheme_number, scheme_params = SCHEMES[scheme]
-    start = {"particle.spacing": 0.02, "solver.courant": courant, **params, **scheme_params}
+    scheme_number = SCHEMES[scheme]
+    start = {"particle.spacing": 0.02, "solver.courant": courant, **params}
     for key, value in start.items():
         fmu.setReal([vr[key]], [value])
     fmu.setInteger([vr["solver.scheme"], vr["solver.threads"]], [scheme_number, 1])

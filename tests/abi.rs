@@ -13,10 +13,10 @@ const ERROR: c_int = 3;
 const VR_DEPTH: u32 = 4;
 const VR_MOTION_X: u32 = 200;
 const VR_FORCE_X: u32 = 330;
+const VR_SCHEME: u32 = 13;
 const VR_THREADS: u32 = 14;
-const VR_PAIR_COLLISION: u32 = 19;
-const VR_KERNEL_RADIUS: u32 = 20;
-const VR_DENSITY_FEEDBACK_TIME: u32 = 21;
+/// `solver.scheme`'s index of the smooth scheme.
+const SMOOTH: c_int = 2;
 
 type Instantiate = unsafe extern "C" fn(
     *const c_char,
@@ -133,16 +133,17 @@ fn initialised(fmu: &Fmu, cb: &Fmi2CallbackFunctions) -> Fmi2Component {
 }
 
 /// An instance initialised with these Real parameters (value reference, value) set first.
+/// An instance initialised with the given Integer parameters (value reference, value).
 fn initialised_with(
     fmu: &Fmu,
     cb: &Fmi2CallbackFunctions,
-    parameters: &[(u32, f64)],
+    parameters: &[(u32, c_int)],
 ) -> Fmi2Component {
     let c = instantiate(fmu, cb, GUID);
     assert!(!c.is_null());
     unsafe {
         for (vr, value) in parameters {
-            assert_eq!(fmu.sym::<SetReal>("fmi2SetReal")(c, vr, 1, value), OK);
+            assert_eq!(fmu.sym::<SetInteger>("fmi2SetInteger")(c, vr, 1, value), OK);
         }
         assert_eq!(
             fmu.sym::<Setup>("fmi2SetupExperiment")(c, 0, 0.0, 0.0, 0, 0.0),
@@ -228,6 +229,10 @@ fn bad_calls_return_error_and_log_why() {
             sink.lock().unwrap()
         );
         assert_eq!(set_integer(c, &VR_THREADS, 1, &1), OK);
+        // So is a scheme that does not exist; the smooth scheme is taken.
+        assert_eq!(set_integer(c, &VR_SCHEME, 1, &3), ERROR);
+        assert!(logged(&sink, "2 (smooth)"), "{:?}", sink.lock().unwrap());
+        assert_eq!(set_integer(c, &VR_SCHEME, 1, &SMOOTH), OK);
         // A bad parameter is reported at ExitInitializationMode, naming the parameter.
         assert_eq!(fmu.sym::<SetReal>("fmi2SetReal")(c, &VR_DEPTH, 1, &5.0), OK);
         assert_eq!(
@@ -354,7 +359,7 @@ fn sway_at_step(
     cb: &Fmi2CallbackFunctions,
     h: f64,
     with_derivatives: bool,
-    parameters: &[(u32, f64)],
+    parameters: &[(u32, c_int)],
 ) -> (Vec<f64>, Vec<f64>, f64) {
     type SetDer =
         unsafe extern "C" fn(Fmi2Component, *const u32, usize, *const c_int, *const f64) -> c_int;
@@ -407,22 +412,15 @@ fn one_and_ten_millisecond_steps_give_the_same_pressures() {
     steps_agree("default", &[]);
 }
 
-/// The quiet setting of the README's choice table: the 2.6 l0 kernel and the pair collision
-/// with the density feedback's time constant, without which its 1 ms and 10 ms runs take
-/// different feedbacks (3.67 % apart; docs/validation.md#a-density-feedback-with-a-fixed-time-constant).
+/// The smooth scheme: the 2.6 l0 kernel and the pair collision with the density feedback's
+/// time constant, without which its 1 ms and 10 ms runs take different feedbacks (3.67 %
+/// apart; docs/validation.md#a-density-feedback-with-a-fixed-time-constant).
 #[test]
-fn one_and_ten_millisecond_steps_give_the_same_pressures_in_the_quiet_setting() {
-    steps_agree(
-        "quiet",
-        &[
-            (VR_KERNEL_RADIUS, 2.6),
-            (VR_PAIR_COLLISION, 1.0),
-            (VR_DENSITY_FEEDBACK_TIME, 0.02),
-        ],
-    );
+fn one_and_ten_millisecond_steps_give_the_same_pressures_in_the_smooth_scheme() {
+    steps_agree("smooth", &[(VR_SCHEME, SMOOTH)]);
 }
 
-fn steps_agree(setting: &str, parameters: &[(u32, f64)]) {
+fn steps_agree(setting: &str, parameters: &[(u32, c_int)]) {
     let fmu = Fmu::load();
     let sink = Mutex::new(Vec::new());
     let cb = callbacks(&sink);

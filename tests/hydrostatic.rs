@@ -195,10 +195,10 @@ fn hydrostatic_with_an_artificial_sound_speed() {
 }
 
 /// A softer liquid, c = 10 m/s, compresses by 3.9 % at the bottom of the 0.4 m fill. With its
-/// density following the compression in the pressure correction
-/// (`SchemeOptions::density_follows_compression`) the column holds its weight with the
-/// pressure of the mass above it: the sensors read the compressed liquid's hydrostatic
-/// pressure within the improved scheme's 3 %.
+/// density following the compression (`SchemeOptions::density_follows_compression`: in the
+/// pressure correction, and in the wall particles' density target, which only their fluid
+/// neighbours raise) the column holds its weight with the pressure of the mass above it: the
+/// sensors read the compressed liquid's hydrostatic pressure within the improved scheme's 3 %.
 #[test]
 fn hydrostatic_with_a_soft_liquid_whose_density_follows_its_compression() {
     let scene = calm_tank(0.4, 0.02, &[0.05, 0.1, 0.2]);
@@ -210,6 +210,28 @@ fn hydrostatic_with_a_soft_liquid_whose_density_follows_its_compression() {
             density_follows_compression: true,
             ..SchemeOptions::improved()
         },
+        0.03,
+        DEFAULT_WINDOW,
+    );
+}
+
+/// The smooth scheme (2.6 l0, the pair collision, a density feedback of fixed time) at rest,
+/// with water's compressibility and with the soft liquid above: the wide kernel's wall
+/// particles see more rigid wall than the default's, so without the wall share of the density
+/// target the soft liquid read 4.3 % low here.
+#[test]
+fn hydrostatic_smooth() {
+    check(
+        "1 m x 0.8 m",
+        default_shape(),
+        PressureScheme::Smooth,
+        0.03,
+        DEFAULT_WINDOW,
+    );
+    check_with(
+        "1 m x 0.8 m, c = 10 m/s, smooth",
+        calm_tank(0.4, 0.02, &[0.05, 0.1, 0.2]),
+        SchemeOptions::smooth().with_sound_speed(10.0),
         0.03,
         DEFAULT_WINDOW,
     );

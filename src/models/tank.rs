@@ -145,7 +145,7 @@ pub fn model_info() -> ModelInfo {
             "solver.scheme",
             VR_SCHEME,
             1,
-            "Pressure scheme: 0 standard (Koshizuka & Oka), 1 improved",
+            "Pressure scheme: 0 standard (Koshizuka & Oka), 1 improved, 2 smooth (improved with kernel radius 2.6, pair collision 1 and density feedback time 0.02 s): pressure noise of smooth sloshing 3.6 % against 15 % at 0.01 m for 1.3-1.4 times the cost of a sub-step, for smooth wall-pressure histories, not for impact peaks (docs/validation.md#pressure-noise)",
         )
         .with_type("PressureScheme"),
         Variable::real_parameter(
@@ -168,21 +168,21 @@ pub fn model_info() -> ModelInfo {
             VR_PAIR_COLLISION,
             "1",
             0.0,
-            "Dynamic particle collision (Jandaghian et al. 2021): onset distance in spacings below which approaching particle pairs share their approach, 1 as published (0: the scheme's own, none in both; -1: none). The companion of solver.sound_speed for impact loads (see there); alone it lowers the pressure noise of smooth sloshing from 15 % to 10 % but shortens the first sloshing period by 3.4 % (docs/validation.md#impact-pressures)",
+            "Dynamic particle collision (Jandaghian et al. 2021): onset distance in spacings below which approaching particle pairs share their approach, 1 as published (0: the scheme's own, 1 in smooth, none in standard and improved; -1: none). The companion of solver.sound_speed for impact loads (see there); alone it lowers the pressure noise of smooth sloshing from 15 % to 10 % but shortens the first sloshing period by 3.4 % (docs/validation.md#impact-pressures)",
         ),
         Variable::real_parameter(
             "solver.kernel_radius",
             VR_KERNEL_RADIUS,
             "1",
             0.0,
-            "Effective radius of the particle interactions in spacings, 2.1 to 3.1 (0: the scheme's own, 2.1). With solver.pair_collision 1, 2.6 (20 neighbours instead of 12) lowers the pressure noise of smooth sloshing from 15 % to 3.7 % for about 1.3 times the cost of a sub-step, and 3.1 (28 neighbours) to 3.3 % for 1.7-1.9 times; not for impact peaks (with the impact settings SPHERIC 10's first impact comes out 1.6-2.1 sd high at 2.6, and its second 2.7 times the experiment's mean at depth / 20 at 3.1; docs/validation.md#pressure-noise)",
+            "Effective radius of the particle interactions in spacings, 2.1 to 3.1 (0: the scheme's own, 2.6 in smooth, 2.1 in standard and improved). With solver.pair_collision 1, 2.6 (20 neighbours instead of 12) lowers the pressure noise of smooth sloshing from 15 % to 3.7 % for about 1.3 times the cost of a sub-step, and 3.1 (28 neighbours) to 3.3 % for 1.7-1.9 times; not for impact peaks (with the impact settings SPHERIC 10's first impact comes out 1.6-2.1 sd high at 2.6, and its second 2.7 times the experiment's mean at depth / 20 at 3.1; docs/validation.md#pressure-noise)",
         ),
         Variable::real_parameter(
             "solver.density_feedback_time",
             VR_DENSITY_FEEDBACK_TIME,
             "s",
             0.0,
-            "Time over which the density feedback returns the liquid to its rest density (0: the scheme's own, a fixed share of the deviation per sub-step, 0.05 in the improved scheme and 0.2 in the standard, so that its time follows the sub-step). With solver.kernel_radius 2.6 and solver.pair_collision 1, 0.02 s makes the 0.1 s mean pressures of 1 ms and 10 ms communication steps agree within 2.8 % of hydrostatic (3.7 % with the fixed share); not for impact peaks (with the impact settings SPHERIC 10's first impact comes out 1.9 sd high at depth / 20, against 0.6 sd with the fixed share; docs/validation.md#a-density-feedback-with-a-fixed-time-constant)",
+            "Time over which the density feedback returns the liquid to its rest density (0: the scheme's own, 0.02 s in smooth; in improved and standard a fixed share of the deviation per sub-step, 0.05 and 0.2, so that its time follows the sub-step). With solver.kernel_radius 2.6 and solver.pair_collision 1, 0.02 s makes the 0.1 s mean pressures of 1 ms and 10 ms communication steps agree within 2.8 % of hydrostatic (3.7 % with the fixed share); not for impact peaks (with the impact settings SPHERIC 10's first impact comes out 1.9 sd high at depth / 20, against 0.6 sd with the fixed share; docs/validation.md#a-density-feedback-with-a-fixed-time-constant)",
         ),
         Variable::integer_parameter(
             "solver.threads",
@@ -408,6 +408,11 @@ pub fn model_info() -> ModelInfo {
                 items: vec![
                     ("standard", 0, "Koshizuka & Oka (1996), textbook form"),
                     ("improved", 1, "Mixed source, particle shifting"),
+                    (
+                        "smooth",
+                        2,
+                        "Improved with kernel 2.6, pair collision, feedback time 0.02 s",
+                    ),
                 ],
             },
             Enumeration {
@@ -554,11 +559,8 @@ impl MpsTank {
     }
 
     fn settings(&self) -> SolverSettings {
-        let scheme = if self.scheme == 0 {
-            PressureScheme::Standard
-        } else {
-            PressureScheme::Improved
-        };
+        // set_integer admits only the schemes' indices.
+        let scheme = PressureScheme::from_index(self.scheme).unwrap_or(PressureScheme::Improved);
         SolverSettings {
             scheme: SchemeOptions::of(scheme)
                 .with_sound_speed(self.sound_speed)
@@ -747,12 +749,13 @@ impl CoSimModel for MpsTank {
 
     fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String> {
         match vr {
-            VR_SCHEME if value == 0 || value == 1 => {
+            VR_SCHEME if PressureScheme::from_index(value).is_some() => {
                 self.scheme = value;
                 Ok(())
             }
             VR_SCHEME => Err(format!(
-                "solver.scheme must be 0 (standard) or 1 (improved), got {value}"
+                "solver.scheme must be {}, got {value}",
+                PressureScheme::index_list()
             )),
             VR_THREADS if (0..=MAX_THREADS).contains(&value) => {
                 self.threads = value;

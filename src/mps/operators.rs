@@ -33,6 +33,14 @@ impl Operators<'_> {
         self.pairs(i).map(|(_, _, _, w)| w).sum()
     }
 
+    /// The part of n_i contributed by particles `0..n_fluid`, the ones a compression moves.
+    pub fn fluid_number_density(&self, i: usize, n_fluid: usize) -> f64 {
+        self.pairs(i)
+            .filter(|(j, ..)| *j < n_fluid)
+            .map(|(_, _, _, w)| w)
+            .sum()
+    }
+
     /// Kernel-weighted mean offset of the neighbours, sum w r_ij / sum w (surface detection).
     /// Weighting matters: a neighbour entering or leaving at r = re has w = 0 and does not jolt
     /// the centroid, whereas an unweighted mean jumps by re / N per neighbour.

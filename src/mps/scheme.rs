@@ -1,7 +1,7 @@
-//! Pressure schemes: the baseline of Koshizuka & Oka and the improved combination. Every
-//! constant and choice lives here, each with the paper it comes from.
+//! Pressure schemes: the baseline of Koshizuka & Oka, the improved combination and the smooth
+//! one built on it. Every constant and choice lives here, each with the paper it comes from.
 
-/// The two selectable schemes.
+/// The selectable schemes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum PressureScheme {
     /// Koshizuka & Oka (1996) in the stabilised textbook form (Koshizuka, Shibata & Murotani 2018):
@@ -9,7 +9,58 @@ pub enum PressureScheme {
     Standard,
     /// The combination of published improvements that measures best on the validation cases.
     Improved,
+    /// The improved scheme made quiet for smooth wall-pressure histories: a wider kernel, the
+    /// pair collision and a density feedback of fixed time ([`SchemeOptions::smooth`]).
+    Smooth,
 }
+
+impl PressureScheme {
+    /// Every scheme, in the order of its index.
+    pub const ALL: [PressureScheme; 3] = [Self::Standard, Self::Improved, Self::Smooth];
+
+    /// The name a scene file and the study variants use.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Standard => "standard",
+            Self::Improved => "improved",
+            Self::Smooth => "smooth",
+        }
+    }
+
+    /// The index of the FMU's `solver.scheme` enumeration.
+    pub fn index(self) -> i32 {
+        match self {
+            Self::Standard => 0,
+            Self::Improved => 1,
+            Self::Smooth => 2,
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|s| s.name() == name)
+    }
+
+    pub fn from_index(index: i32) -> Option<Self> {
+        Self::ALL.into_iter().find(|s| s.index() == index)
+    }
+
+    /// "0 (standard), 1 (improved) or 2 (smooth)", for error messages.
+    pub fn index_list() -> String {
+        let items: Vec<String> = Self::ALL
+            .iter()
+            .map(|s| format!("{} ({})", s.index(), s.name()))
+            .collect();
+        let (last, rest) = items.split_last().expect("schemes");
+        format!("{} or {last}", rest.join(", "))
+    }
+}
+
+/// Kernel radius of the smooth scheme, in spacings (20 lattice neighbours).
+pub const SMOOTH_KERNEL_RADIUS: f64 = 2.6;
+
+/// Density feedback time of the smooth scheme \[s\]: 0.05 of the deviation at a 1 ms sub-step,
+/// so that 1 ms and 10 ms communication steps give the same pressures.
+pub const SMOOTH_FEEDBACK_TIME: f64 = 0.02;
 
 /// How the pressure gradient is evaluated.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -132,11 +183,14 @@ pub struct SchemeOptions {
     /// gradients read the compressed arrangement as (1 + kappa e) times the true gradient
     /// ([`compression_response`](super::kernel::LatticeConstants::compression_response); the
     /// corrected gradient normalises that away), so both are divided out. Without it a
-    /// compressed column holds its weight with a pressure gradient too small by those factors:
-    /// at c = 10 m/s the 0.4 m calm tank reads 3.8 % below the compressed liquid's hydrostatic
-    /// pressure, with it 0.5 %. Measured and not made part of the impact setting: SPHERIC 10's
-    /// impacts 2-4 do not move beyond the ensembles' scatter and the first moves away from the
-    /// experiment (docs/validation.md#impact-pressures).
+    /// compressed column holds its weight with a pressure gradient too small by those factors.
+    /// A wall particle's density target, too, counts only its fluid neighbours' share of the
+    /// compression, as the rigid wall does not compress. At c = 10 m/s the 0.4 m calm tank then
+    /// reads within 1.9 % of the compressed liquid's hydrostatic pressure, in the improved and
+    /// the smooth scheme (without the option 3.8 % below it; without the wall share the smooth
+    /// scheme 4.3 % below). Part of the smooth scheme, not of the
+    /// impact setting: it raises SPHERIC 10's impacts 3-4 by about 1 sd
+    /// (docs/validation.md#impact-pressures).
     pub density_follows_compression: bool,
 }
 
@@ -180,6 +234,22 @@ impl SchemeOptions {
             kernel_radius: 2.1,
             density_follows_compression: false,
         }
+    }
+
+    /// The improved scheme with the wide kernel ([`SMOOTH_KERNEL_RADIUS`]), the pair collision
+    /// at its published onset, a density feedback of fixed time ([`SMOOTH_FEEDBACK_TIME`]) and
+    /// the density following a soft liquid's compression. Each piece is measured in
+    /// docs/validation.md#pressure-noise: in smooth sloshing at 0.01 m the pressure noise is
+    /// 3-4 % against the improved scheme's 15 %, for 1.3-1.4 times the cost of a sub-step.
+    /// Not for impact peaks: with a sound speed SPHERIC 10's first impact comes out high.
+    pub fn smooth() -> Self {
+        Self {
+            pair_collision: Some(PairCollision { onset: 1.0 }),
+            kernel_radius: SMOOTH_KERNEL_RADIUS,
+            density_follows_compression: true,
+            ..Self::improved()
+        }
+        .with_density_feedback_time(SMOOTH_FEEDBACK_TIME)
     }
 
     /// These options with the artificial sound speed a user sets, where 0 means none (water's
@@ -255,6 +325,7 @@ impl SchemeOptions {
         match scheme {
             PressureScheme::Standard => Self::standard(),
             PressureScheme::Improved => Self::improved(),
+            PressureScheme::Smooth => Self::smooth(),
         }
     }
 }
@@ -337,6 +408,48 @@ mod tests {
         assert_eq!(
             own.with_pair_collision(-0.5).pair_collision,
             Some(PairCollision { onset: -0.5 })
+        );
+    }
+
+    #[test]
+    fn the_smooth_scheme_is_the_improved_with_its_four_settings() {
+        let smooth = SchemeOptions::smooth();
+        assert_eq!(
+            smooth,
+            SchemeOptions {
+                source: SchemeOptions::improved()
+                    .with_density_feedback_time(SMOOTH_FEEDBACK_TIME)
+                    .source,
+                pair_collision: Some(PairCollision { onset: 1.0 }),
+                kernel_radius: SMOOTH_KERNEL_RADIUS,
+                density_follows_compression: true,
+                ..SchemeOptions::improved()
+            }
+        );
+        // Its own settings are what 0 keeps, as in the other schemes.
+        assert_eq!(
+            smooth
+                .with_kernel_radius(0.0)
+                .with_pair_collision(0.0)
+                .with_density_feedback_time(0.0),
+            smooth
+        );
+        assert_eq!(
+            smooth.with_pair_collision(NO_PAIR_COLLISION).pair_collision,
+            None
+        );
+    }
+
+    #[test]
+    fn schemes_round_trip_through_their_name_and_index() {
+        for scheme in PressureScheme::ALL {
+            assert_eq!(PressureScheme::from_name(scheme.name()), Some(scheme));
+            assert_eq!(PressureScheme::from_index(scheme.index()), Some(scheme));
+        }
+        assert_eq!(PressureScheme::from_index(3), None);
+        assert_eq!(
+            PressureScheme::index_list(),
+            "0 (standard), 1 (improved) or 2 (smooth)"
         );
     }
 

@@ -701,6 +701,7 @@ impl Solver {
         let alpha = opts.effective_compressibility(sc.density);
         let alpha_over_dt2 = alpha / (dt * dt);
         let kappa_alpha = self.lattice.compression_response * alpha;
+        let compressed = opts.density_follows_compression;
         let share = opts.relaxation().per_sub_step(dt);
         let system = pressure::assemble(&ops, &surface, sc.density, alpha_over_dt2, opts.laplacian);
         clock.lap(&mut profile.assembly);
@@ -709,7 +710,17 @@ impl Solver {
             // sum reads as kappa alpha p (`compression_response`): the density feedback
             // corrects the departure from that, not from n0 (else it reads the compression of
             // the deep fluid as an error and over-pressures it).
-            let deviation = (density_number[i] - n0) / n0 - kappa_alpha * p.pressure[i];
+            //
+            // A wall particle's neighbourhood is partly rigid wall, so its number density rises
+            // only by its fluid neighbours' share of kappa alpha p; read against the whole of it,
+            // the wall pressure under a soft liquid comes out low (2.7-3.4 % at c = 10 m/s and
+            // 2.6 l0). That correction belongs to `density_follows_compression`.
+            let compression = if compressed && i >= n_f && density_number[i] > 0.0 {
+                kappa_alpha * ops.fluid_number_density(i, n_f) / density_number[i]
+            } else {
+                kappa_alpha
+            };
+            let deviation = (density_number[i] - n0) / n0 - compression * p.pressure[i];
             let feedback = share * deviation / (dt * dt);
             match opts.source {
                 SourceModel::Density { .. } => feedback,
@@ -804,7 +815,6 @@ impl Solver {
             GradientModel::Corrected => 0.0,
             _ => self.lattice.compression_response,
         };
-        let compressed = opts.density_follows_compression;
         let correction: Vec<Vec2> = (0..n_f)
             .into_par_iter()
             .map(|i| {

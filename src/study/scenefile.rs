@@ -227,15 +227,17 @@ impl Study {
         scene
             .validate()
             .map_err(|e| StudyError(format!("scene file: {e}")))?;
-        let scheme = match f.solver.scheme.as_str() {
-            "standard" => PressureScheme::Standard,
-            "improved" => PressureScheme::Improved,
-            other => {
-                return Err(StudyError(format!(
-                    "solver.scheme must be \"standard\" or \"improved\", got \"{other}\""
-                )));
-            }
-        };
+        let scheme = PressureScheme::from_name(&f.solver.scheme).ok_or_else(|| {
+            let names: Vec<String> = PressureScheme::ALL
+                .iter()
+                .map(|s| format!("\"{}\"", s.name()))
+                .collect();
+            StudyError(format!(
+                "solver.scheme must be one of {}, got \"{}\"",
+                names.join(", "),
+                f.solver.scheme
+            ))
+        })?;
         let settings = SolverSettings {
             scheme: SchemeOptions::of(scheme)
                 .with_sound_speed(f.solver.sound_speed)
@@ -363,5 +365,26 @@ mod tests {
                 .0
                 .contains("perod")
         );
+        let scheme = SCENE.replace(
+            "spacing = 0.02",
+            "spacing = 0.02\n        scheme = \"quiet\"",
+        );
+        let message = Study::parse(&scheme, Path::new(".")).err().unwrap().0;
+        assert!(
+            message.contains("\"smooth\"") && message.contains("quiet"),
+            "{message}"
+        );
+    }
+
+    #[test]
+    fn every_scheme_is_named() {
+        for scheme in PressureScheme::ALL {
+            let text = SCENE.replace(
+                "spacing = 0.02",
+                &format!("spacing = 0.02\n        scheme = \"{}\"", scheme.name()),
+            );
+            let s = Study::parse(&text, Path::new(".")).unwrap();
+            assert_eq!(s.settings.scheme, SchemeOptions::of(scheme));
+        }
     }
 }

@@ -5,14 +5,16 @@ use super::martin_moyce;
 use super::signal::{fit_damped_period, mean};
 use super::spheric10;
 use crate::mps::kinematics::{AtRest, Harmonic};
-use crate::mps::scheme::{GradientModel, LaplacianModel, PairCollision, Relaxation, SourceModel};
+use crate::mps::scheme::{
+    GradientModel, LaplacianModel, PairCollision, Relaxation, SMOOTH_FEEDBACK_TIME, SourceModel,
+};
 use crate::mps::{
     SceneConfig, SchemeOptions, Solver, SolverSettings, TankKinematics, TankMotion, TankPose, Vec2,
 };
 use std::f64::consts::PI;
 use std::time::Instant;
 
-/// A named scheme: the two shipped ones, each improvement switched on alone, the combinations
+/// A named scheme: the three shipped ones, each improvement switched on alone, the combinations
 /// measured on impact pressures (docs/validation.md), and the improved scheme at a larger
 /// Courant number (fewer, longer sub-steps).
 #[derive(Clone, Debug)]
@@ -21,10 +23,6 @@ pub struct Variant {
     pub options: SchemeOptions,
     pub courant: f64,
 }
-
-/// The density feedback time [s] of the quiet setting (README's choice table), 0.05 of the
-/// deviation at a 1 ms sub-step.
-const QUIET_FEEDBACK_TIME: f64 = 0.02;
 
 pub fn variants() -> Vec<Variant> {
     let standard = SchemeOptions::standard();
@@ -59,6 +57,7 @@ pub fn variants() -> Vec<Variant> {
             },
         ),
         v("improved", improved),
+        v("smooth", SchemeOptions::smooth()),
         v(
             "improved+symmetric-gradient",
             SchemeOptions {
@@ -128,15 +127,6 @@ pub fn variants() -> Vec<Variant> {
             },
         ),
         v(
-            "improved+radius-2.6+pair-collision+feedback-time+compressed-density",
-            SchemeOptions {
-                kernel_radius: 2.6,
-                pair_collision: Some(PairCollision { onset: 1.0 }),
-                density_follows_compression: true,
-                ..improved.with_density_feedback_time(QUIET_FEEDBACK_TIME)
-            },
-        ),
-        v(
             "improved+radius-2.6+pair-collision+sound-speed-10",
             SchemeOptions {
                 kernel_radius: 2.6,
@@ -174,7 +164,7 @@ pub fn variants() -> Vec<Variant> {
             SchemeOptions {
                 pair_collision: Some(PairCollision { onset: 1.0 }),
                 sound_speed: Some(10.0),
-                ..improved.with_density_feedback_time(QUIET_FEEDBACK_TIME)
+                ..improved.with_density_feedback_time(SMOOTH_FEEDBACK_TIME)
             },
         ),
         v(
