@@ -47,7 +47,10 @@ fn main() {
         .unwrap_or_else(|| vec![0.02, 0.01]);
     let schemes: Vec<PressureScheme> = match std::env::var("MPS_BENCH_SCHEMES") {
         Ok(name) => vec![PressureScheme::from_name(&name).unwrap_or_else(|| {
-            panic!("MPS_BENCH_SCHEMES: no scheme \"{name}\" (standard, improved or smooth)")
+            panic!(
+                "MPS_BENCH_SCHEMES: no scheme \"{name}\" (one of {})",
+                PressureScheme::name_list()
+            )
         })],
         Err(_) => vec![
             PressureScheme::Improved,

@@ -132,7 +132,6 @@ fn initialised(fmu: &Fmu, cb: &Fmi2CallbackFunctions) -> Fmi2Component {
     initialised_with(fmu, cb, &[])
 }
 
-/// An instance initialised with these Real parameters (value reference, value) set first.
 /// An instance initialised with the given Integer parameters (value reference, value).
 fn initialised_with(
     fmu: &Fmu,

@@ -459,7 +459,7 @@ pub struct MpsTank {
     /// Which sensors (x or z) and gauges the master placed.
     sensor_placed: [bool; N_SENSORS],
     gauge_placed: [bool; N_GAUGES],
-    scheme: i32,
+    scheme: PressureScheme,
     courant: f64,
     /// Artificial sound speed \[m/s\]; 0: none.
     sound_speed: f64,
@@ -496,7 +496,7 @@ impl MpsTank {
             scene,
             sensor_placed: [false; N_SENSORS],
             gauge_placed: [false; N_GAUGES],
-            scheme: 1,
+            scheme: PressureScheme::Improved,
             courant: 0.2,
             sound_speed: 0.0,
             pair_collision: 0.0,
@@ -559,10 +559,8 @@ impl MpsTank {
     }
 
     fn settings(&self) -> SolverSettings {
-        // set_integer admits only the schemes' indices.
-        let scheme = PressureScheme::from_index(self.scheme).unwrap_or(PressureScheme::Improved);
         SolverSettings {
-            scheme: SchemeOptions::of(scheme)
+            scheme: SchemeOptions::of(self.scheme)
                 .with_sound_speed(self.sound_speed)
                 .with_pair_collision(self.pair_collision)
                 .with_kernel_radius(self.kernel_radius)
@@ -735,7 +733,7 @@ impl CoSimModel for MpsTank {
                 .map_or(0, |p| p.read(q).min(i32::MAX as f64) as i32)
         };
         match vr {
-            VR_SCHEME => self.scheme,
+            VR_SCHEME => self.scheme.index(),
             VR_THREADS => self.threads,
             VR_MODEL => self.model,
             VR_MODES => self.modes,
@@ -749,14 +747,15 @@ impl CoSimModel for MpsTank {
 
     fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String> {
         match vr {
-            VR_SCHEME if PressureScheme::from_index(value).is_some() => {
-                self.scheme = value;
+            VR_SCHEME => {
+                self.scheme = PressureScheme::from_index(value).ok_or_else(|| {
+                    format!(
+                        "solver.scheme must be {}, got {value}",
+                        PressureScheme::index_list()
+                    )
+                })?;
                 Ok(())
             }
-            VR_SCHEME => Err(format!(
-                "solver.scheme must be {}, got {value}",
-                PressureScheme::index_list()
-            )),
             VR_THREADS if (0..=MAX_THREADS).contains(&value) => {
                 self.threads = value;
                 Ok(())

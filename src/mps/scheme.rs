@@ -44,6 +44,15 @@ impl PressureScheme {
         Self::ALL.into_iter().find(|s| s.index() == index)
     }
 
+    /// "\"standard\", \"improved\", \"smooth\"", for error messages.
+    pub fn name_list() -> String {
+        let names: Vec<String> = Self::ALL
+            .iter()
+            .map(|s| format!("\"{}\"", s.name()))
+            .collect();
+        names.join(", ")
+    }
+
     /// "0 (standard), 1 (improved) or 2 (smooth)", for error messages.
     pub fn index_list() -> String {
         let items: Vec<String> = Self::ALL
@@ -450,6 +459,10 @@ mod tests {
         assert_eq!(
             PressureScheme::index_list(),
             "0 (standard), 1 (improved) or 2 (smooth)"
+        );
+        assert_eq!(
+            PressureScheme::name_list(),
+            "\"standard\", \"improved\", \"smooth\""
         );
     }
 

@@ -228,13 +228,9 @@ impl Study {
             .validate()
             .map_err(|e| StudyError(format!("scene file: {e}")))?;
         let scheme = PressureScheme::from_name(&f.solver.scheme).ok_or_else(|| {
-            let names: Vec<String> = PressureScheme::ALL
-                .iter()
-                .map(|s| format!("\"{}\"", s.name()))
-                .collect();
             StudyError(format!(
                 "solver.scheme must be one of {}, got \"{}\"",
-                names.join(", "),
+                PressureScheme::name_list(),
                 f.solver.scheme
             ))
         })?;
