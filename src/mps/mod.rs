@@ -3,6 +3,7 @@
 pub mod error;
 pub mod kernel;
 pub mod kinematics;
+pub mod lsmps;
 pub mod measure;
 pub mod neighbours;
 pub mod operators;

@@ -6,6 +6,7 @@
 //! pressure; all other operators see every neighbour inside re.
 
 use super::kernel::{LatticeConstants, higher_order_laplacian_weight, weight};
+use super::lsmps::Stencil;
 use super::neighbours::{NeighbourList, Pairs};
 use super::scheme::{LaplacianModel, surface};
 use super::{DIM, Vec2};
@@ -143,6 +144,25 @@ impl Operators<'_> {
         }
     }
 
+    /// Gradient from the quadratic least-squares fit of LSMPS (Tamai & Koshizuka 2014,
+    /// [`super::lsmps`]) over pressure-carrying neighbours: exact for quadratic fields on any
+    /// arrangement, a cut one included, where the corrected gradient is exact for linear ones.
+    /// Falls back to the Koshizuka form where the neighbourhood cannot carry the fit.
+    pub fn pressure_gradient_least_squares(&self, i: usize, p: &[f64]) -> Vec2 {
+        let pressure_pairs = || {
+            self.pairs(i)
+                .filter(|&(j, _, _, w)| j < self.n_pressure && w > 0.0)
+        };
+        let offsets: Vec<Vec2> = pressure_pairs().map(|(_, r_ij, ..)| r_ij).collect();
+        match Stencil::build(&offsets, self.lattice.re, self.lattice.lambda.sqrt()) {
+            Some(fit) => pressure_pairs()
+                .zip(fit.gradient)
+                .map(|((j, ..), g)| g * (p[j] - p[i]))
+                .sum(),
+            None => self.pressure_gradient(i, p),
+        }
+    }
+
     /// Laplacian of a scalar: (2D / (lambda n0)) sum_j (phi_j - phi_i) w, over all neighbours
     /// (or only pressure-carrying ones when `pressure_only`).
     pub fn laplacian(&self, i: usize, phi: &[f64], pressure_only: bool) -> f64 {
@@ -211,26 +231,45 @@ impl Operators<'_> {
         laplacian_coefficient(self.lattice.lambda, self.lattice.n0)
     }
 
-    /// The pressure Laplacian's coefficient: 2D / (lambda n0), or 2D / (lambda_HL n0) for the
-    /// higher-order model.
-    #[inline]
-    pub fn pressure_laplacian_coefficient(&self, model: LaplacianModel) -> f64 {
+    /// The pressure Laplacian's coefficient of each pressure-carrying neighbour of i, as
+    /// (j, c_j) with lap p_i = sum_j c_j (p_j - p_i), into `row` (cleared first):
+    /// (2D / (lambda n0)) w for the kernel sum, (2D / (lambda_HL n0)) (re / r)^3 for the
+    /// higher-order model, the least-squares fit's coefficient for [`LaplacianModel::LeastSquares`]
+    /// (the kernel sum where the neighbourhood cannot carry a fit).
+    pub fn pressure_laplacian_row(
+        &self,
+        i: usize,
+        model: LaplacianModel,
+        row: &mut Vec<(usize, f64)>,
+    ) {
+        row.clear();
+        let pressure_pairs = || {
+            self.pairs(i)
+                .filter(|&(j, _, _, w)| j < self.n_pressure && w > 0.0)
+        };
         match model {
-            LaplacianModel::Koshizuka => self.laplacian_coefficient(),
+            LaplacianModel::Koshizuka => {}
             LaplacianModel::HigherOrder => {
-                laplacian_coefficient(self.lattice.higher_order_lambda, self.lattice.n0)
+                let a = laplacian_coefficient(self.lattice.higher_order_lambda, self.lattice.n0);
+                let re = self.lattice.re;
+                row.extend(
+                    pressure_pairs()
+                        .map(|(j, _, r, _)| (j, a * higher_order_laplacian_weight(r, re))),
+                );
+                return;
+            }
+            LaplacianModel::LeastSquares => {
+                let offsets: Vec<Vec2> = pressure_pairs().map(|(_, r_ij, ..)| r_ij).collect();
+                // Offsets scaled by about a spacing keep the moment matrix of order one.
+                let scale = self.lattice.lambda.sqrt();
+                if let Some(fit) = Stencil::build(&offsets, self.lattice.re, scale) {
+                    row.extend(pressure_pairs().map(|(j, ..)| j).zip(fit.laplacian));
+                    return;
+                }
             }
         }
-    }
-
-    /// The pressure Laplacian's weight of a pair at distance r with kernel weight w: w, or
-    /// (re / r)^3 for the higher-order model.
-    #[inline]
-    pub fn pressure_laplacian_weight(&self, model: LaplacianModel, r: f64, w: f64) -> f64 {
-        match model {
-            LaplacianModel::Koshizuka => w,
-            LaplacianModel::HigherOrder => higher_order_laplacian_weight(r, self.lattice.re),
-        }
+        let a = self.laplacian_coefficient();
+        row.extend(pressure_pairs().map(|(j, _, _, w)| (j, a * w)));
     }
 }
 
@@ -396,6 +435,7 @@ mod tests {
                 ops.pressure_gradient_corrected(c, &p),
                 ops.pressure_gradient_symmetric(c, &p),
                 ops.pressure_gradient_pair_sum(c, &p),
+                ops.pressure_gradient_least_squares(c, &p),
             ] {
                 assert!((g - Vec2::new(2.0, -5.0)).norm() < 1e-9, "{g}");
             }
@@ -463,6 +503,8 @@ mod tests {
         ops_at(&keep, l0, |ops| {
             let g = ops.pressure_gradient_corrected(centre, &p);
             assert!((g - Vec2::new(4.0, 7.0)).norm() < 1e-9, "{g}");
+            let fitted = ops.pressure_gradient_least_squares(centre, &p);
+            assert!((fitted - Vec2::new(4.0, 7.0)).norm() < 1e-9, "{fitted}");
             // The uncorrected gradient is off there, which is what the correction is for.
             let plain = ops.pressure_gradient(centre, &p);
             assert!((plain - Vec2::new(4.0, 7.0)).norm() > 0.5);
@@ -490,14 +532,14 @@ mod tests {
                 .collect();
             assert!((ops.laplacian_vector(c, &u) - Vec2::new(2.0, 2.0)).norm() < 1e-8);
             // Both pressure Laplacians, through the weights the PPE assembles.
-            for model in [LaplacianModel::Koshizuka, LaplacianModel::HigherOrder] {
-                let sum: f64 = ops
-                    .pairs(c)
-                    .map(|(j, _, r, w)| {
-                        (phi[j] - phi[c]) * ops.pressure_laplacian_weight(model, r, w)
-                    })
-                    .sum();
-                let lap = sum * ops.pressure_laplacian_coefficient(model);
+            for model in [
+                LaplacianModel::Koshizuka,
+                LaplacianModel::HigherOrder,
+                LaplacianModel::LeastSquares,
+            ] {
+                let mut row = Vec::new();
+                ops.pressure_laplacian_row(c, model, &mut row);
+                let lap: f64 = row.iter().map(|&(j, a)| (phi[j] - phi[c]) * a).sum();
                 assert!((lap - 10.0).abs() < 1e-8, "{model:?}: {lap}");
             }
         });

@@ -111,6 +111,13 @@ pub enum GradientModel {
     /// (p_i + p_j - 2 p_min) form: every pair force repulsive, nearly equal and opposite, and
     /// the Koshizuka form on a full lattice ([`Operators::pressure_gradient_pair_sum`](super::operators::Operators::pressure_gradient_pair_sum)).
     PairSum,
+    /// The least-squares gradient of LSMPS (Tamai & Koshizuka 2014,
+    /// [`Operators::pressure_gradient_least_squares`](super::operators::Operators::pressure_gradient_least_squares)):
+    /// exact for quadratic fields on any arrangement; with [`LaplacianModel::LeastSquares`] the
+    /// pressure equation and the correction use one fit. Measured and not used: with it
+    /// SPHERIC 10's impact means read 3-15 experimental sd high at h / 14, and one member of 8 stops
+    /// with an unconverged pressure solve (docs/validation.md).
+    LeastSquares,
 }
 
 /// The Laplacian of the pressure Poisson equation (the viscous term keeps the standard one).
@@ -125,6 +132,16 @@ pub enum LaplacianModel {
     /// SPHERIC 10's impact peaks within the members' scatter of the kernel Laplacian's
     /// (docs/validation.md).
     HigherOrder,
+    /// The least-squares Laplacian of LSMPS (Tamai & Koshizuka 2014, [`super::lsmps`]): each
+    /// row from a quadratic fit over the particle's pressure-carrying neighbours, exact for
+    /// quadratic fields on any arrangement, also where the neighbourhood is cut by a wall or the
+    /// surface. The matrix is not symmetric; it is solved by BiCGSTAB. The fit's own weight
+    /// (1 - r / re)^2 replaces the kernel's; the gradient and the source keep theirs. Measured
+    /// and not used: in the impact setting five of eight members strike at 3.2-10.6 times the
+    /// experiment's mean on one of SPHERIC 10's impacts 2-4 at h / 14, where a cut
+    /// neighbourhood's negative coefficients let the pressure overshoot (docs/validation.md),
+    /// at 2.3 times the cost per sub-step.
+    LeastSquares,
 }
 
 /// Source term of the pressure Poisson equation.

@@ -22,11 +22,14 @@ use super::neighbours::{self, Pairs};
 use super::operators::{self, Operators};
 use super::pair_collision;
 use super::particles::{self, Particles};
+use super::pressure::bicgstab;
 use super::pressure::pcg::{self, Preconditioner};
 use super::pressure::reuse::FrozenMultigrid;
 use super::pressure::{self, NOT_UNKNOWN};
 use super::scene::{ParticleLayout, SceneConfig, SceneError};
-use super::scheme::{self, GradientModel, PressureScheme, Relaxation, SchemeOptions, SourceModel};
+use super::scheme::{
+    self, GradientModel, LaplacianModel, PressureScheme, Relaxation, SchemeOptions, SourceModel,
+};
 use super::sensor::Sensor;
 use super::{DIM, Vec2};
 use rayon::prelude::*;
@@ -772,7 +775,11 @@ impl Solver {
             self.settings.preconditioner,
             Preconditioner::Multigrid | Preconditioner::Auto
         );
-        let (solve, ppe_multigrid) = if multigrid {
+        let (solve, ppe_multigrid) = if opts.laplacian == LaplacianModel::LeastSquares {
+            // Not symmetric: no conjugate gradient, and no hierarchy kept for one.
+            let solve = bicgstab::solve(&system.matrix, &rhs, &mut x, tolerance, max_it);
+            (solve, None)
+        } else if multigrid {
             let kept = self.ppe_multigrid.as_ref().filter(|m| !m.is_stale(n_a));
             let (solve, mg) = FrozenMultigrid::solve_building_next(
                 kept, &system, &rhs, &mut x, tolerance, max_it,
@@ -808,11 +815,12 @@ impl Solver {
             GradientModel::Symmetric => ops.pressure_gradient_symmetric(i, &pressure),
             GradientModel::Corrected => ops.pressure_gradient_corrected(i, &pressure),
             GradientModel::PairSum => ops.pressure_gradient_pair_sum(i, &pressure),
+            GradientModel::LeastSquares => ops.pressure_gradient_least_squares(i, &pressure),
         };
         // With `density_follows_compression` a particle compressed by e = alpha p is denser
         // by (1 + e) and the kernel-sum gradient reads (1 + kappa e) times the true one.
         let response = match opts.gradient {
-            GradientModel::Corrected => 0.0,
+            GradientModel::Corrected | GradientModel::LeastSquares => 0.0,
             _ => self.lattice.compression_response,
         };
         let correction: Vec<Vec2> = (0..n_f)

@@ -159,6 +159,23 @@ pub fn variants() -> Vec<Variant> {
             "improved+radius-2.4+pair-collision+sound-speed-8+feedback-0.1",
             SchemeOptions::impact(8.0).with_relaxation(Relaxation::PerSubStep(0.1)),
         ),
+        // The impact setting with the least-squares gradient and Laplacian of LSMPS.
+        v(
+            "improved+radius-2.4+pair-collision+sound-speed-8+lsmps",
+            SchemeOptions {
+                laplacian: LaplacianModel::LeastSquares,
+                gradient: GradientModel::LeastSquares,
+                ..SchemeOptions::impact(8.0)
+            },
+        ),
+        // The impact setting with the least-squares Laplacian of LSMPS in the pressure equation.
+        v(
+            "improved+radius-2.4+pair-collision+sound-speed-8+lsmps-laplacian",
+            SchemeOptions {
+                laplacian: LaplacianModel::LeastSquares,
+                ..SchemeOptions::impact(8.0)
+            },
+        ),
         // The impact setting at half the default Courant number: whether SPHERIC 10's impact
         // statistics depend on the sub-step (every limit of the sub-step scales with it).
         Variant {
@@ -226,6 +243,13 @@ pub fn variants() -> Vec<Variant> {
             "improved+higher-order-laplacian",
             SchemeOptions {
                 laplacian: LaplacianModel::HigherOrder,
+                ..improved
+            },
+        ),
+        v(
+            "improved+lsmps-laplacian",
+            SchemeOptions {
+                laplacian: LaplacianModel::LeastSquares,
                 ..improved
             },
         ),

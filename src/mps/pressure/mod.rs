@@ -5,9 +5,11 @@
 //!   sum_j (a w_ij / rho) (p_i - p_j) + (alpha / dt^2) p_i = s_i,   a = 2D / (n0 lambda),
 //! where w_ij is the kernel weight (or the higher-order Laplacian's weight, with its own a: see
 //! [`LaplacianModel`]), and Dirichlet p = 0 at surface particles (their columns drop out).
-//! Symmetric positive definite.
+//! Symmetric positive definite, except with the least-squares Laplacian (each row its own
+//! particle's fit), which [`bicgstab`] solves.
 
 pub mod amg;
+pub mod bicgstab;
 pub mod csr;
 pub mod pcg;
 pub mod reuse;
@@ -57,7 +59,6 @@ pub fn assemble(
         }
     }
     let n = particle_of.len();
-    let coef = ops.pressure_laplacian_coefficient(laplacian) / density;
 
     // Rows in parallel chunks, then concatenated in order (deterministic).
     const CHUNK: usize = 1024;
@@ -70,21 +71,20 @@ pub fn assemble(
             let mut vals = Vec::with_capacity(range.len() * 13);
             let mut grounded = Vec::with_capacity(range.len());
             let mut row: Vec<(u32, f64)> = Vec::with_capacity(32);
+            let mut coefficients = Vec::with_capacity(32);
             for u in range {
                 let i = particle_of[u] as usize;
                 let mut diag = alpha_over_dt2;
                 let mut touches_surface = false;
                 row.clear();
-                for (j, _, r, w) in ops.pairs(i) {
-                    if j >= n_p || w <= 0.0 {
-                        continue;
-                    }
-                    let w = ops.pressure_laplacian_weight(laplacian, r, w);
-                    diag += coef * w;
+                ops.pressure_laplacian_row(i, laplacian, &mut coefficients);
+                for &(j, c) in &coefficients {
+                    let c = c / density;
+                    diag += c;
                     if unknown_of[j] == NOT_UNKNOWN {
                         touches_surface = true;
                     } else {
-                        row.push((unknown_of[j], -coef * w));
+                        row.push((unknown_of[j], -c));
                     }
                 }
                 row.push((u as u32, diag));

@@ -160,6 +160,17 @@ impl IncompleteCholesky {
     }
 }
 
+/// 1 / a_ii of every row (1 where a row has no diagonal or a zero one): Jacobi's preconditioner.
+pub fn inverse_diagonal(a: &CsMat<f64>) -> Vec<f64> {
+    let mut inv = vec![1.0; a.rows()];
+    for (i, row) in a.outer_iterator().enumerate() {
+        if let Some(&d) = row.get(i).filter(|d| **d != 0.0) {
+            inv[i] = 1.0 / d;
+        }
+    }
+    inv
+}
+
 enum Precond {
     Jacobi(Vec<f64>),
     Ic(IncompleteCholesky),
@@ -169,15 +180,7 @@ enum Precond {
 impl Precond {
     fn new(a: &CsMat<f64>, kind: Preconditioner) -> Self {
         match kind {
-            Preconditioner::Jacobi => {
-                let mut inv = vec![1.0; a.rows()];
-                for (i, row) in a.outer_iterator().enumerate() {
-                    if let Some(&d) = row.get(i) {
-                        inv[i] = 1.0 / d;
-                    }
-                }
-                Precond::Jacobi(inv)
-            }
+            Preconditioner::Jacobi => Precond::Jacobi(inverse_diagonal(a)),
             Preconditioner::IncompleteCholesky => Precond::Ic(IncompleteCholesky::factor(a)),
             Preconditioner::Multigrid | Preconditioner::Auto => Self::multigrid(a),
         }
