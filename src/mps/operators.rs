@@ -235,6 +235,7 @@ impl Operators<'_> {
     /// (j, c_j) with lap p_i = sum_j c_j (p_j - p_i), into `row` (cleared first):
     /// (2D / (lambda n0)) w for the kernel sum, (2D / (lambda_HL n0)) (re / r)^3 for the
     /// higher-order model, the least-squares fit's coefficient for [`LaplacianModel::LeastSquares`]
+    /// (and for [`LaplacianModel::PositiveLeastSquares`] where all of them are positive)
     /// (the kernel sum where the neighbourhood cannot carry a fit).
     pub fn pressure_laplacian_row(
         &self,
@@ -258,11 +259,13 @@ impl Operators<'_> {
                 );
                 return;
             }
-            LaplacianModel::LeastSquares => {
+            LaplacianModel::LeastSquares | LaplacianModel::PositiveLeastSquares => {
                 let offsets: Vec<Vec2> = pressure_pairs().map(|(_, r_ij, ..)| r_ij).collect();
                 // Offsets scaled by about a spacing keep the moment matrix of order one.
                 let scale = self.lattice.lambda.sqrt();
-                if let Some(fit) = Stencil::build(&offsets, self.lattice.re, scale) {
+                if let Some(fit) = Stencil::build(&offsets, self.lattice.re, scale).filter(|fit| {
+                    model == LaplacianModel::LeastSquares || fit.laplacian.iter().all(|&c| c > 0.0)
+                }) {
                     row.extend(pressure_pairs().map(|(j, ..)| j).zip(fit.laplacian));
                     return;
                 }
@@ -485,10 +488,9 @@ mod tests {
         });
     }
 
-    #[test]
-    fn corrected_gradient_is_exact_in_a_truncated_neighbourhood() {
-        // Remove the upper half-plane: a free-surface-like neighbourhood.
-        let l0 = 0.01;
+    /// [`patch`] without the half-plane above its centre: a free-surface-like neighbourhood,
+    /// and the centre's index in it.
+    fn lower_half_patch(l0: f64) -> (Vec<Vec2>, usize) {
         let (pos, c) = patch(l0);
         let keep: Vec<Vec2> = pos
             .iter()
@@ -499,6 +501,13 @@ mod tests {
             .iter()
             .position(|r| (r - pos[c]).norm() < 1e-12)
             .unwrap();
+        (keep, centre)
+    }
+
+    #[test]
+    fn corrected_gradient_is_exact_in_a_truncated_neighbourhood() {
+        let l0 = 0.01;
+        let (keep, centre) = lower_half_patch(l0);
         let p: Vec<f64> = keep.iter().map(|r| 1.0 + 4.0 * r.x + 7.0 * r.y).collect();
         ops_at(&keep, l0, |ops| {
             let g = ops.pressure_gradient_corrected(centre, &p);
@@ -508,6 +517,31 @@ mod tests {
             // The uncorrected gradient is off there, which is what the correction is for.
             let plain = ops.pressure_gradient(centre, &p);
             assert!((plain - Vec2::new(4.0, 7.0)).norm() > 0.5);
+        });
+    }
+
+    #[test]
+    fn positive_fit_falls_back_to_the_kernel_sum_in_a_cut_neighbourhood() {
+        // Below a surface: the fit has negative coefficients there, so the positive model takes
+        // the kernel sum; on the full lattice it takes the fit.
+        let l0 = 0.01;
+        let (pos, c) = patch(l0);
+        let (keep, centre) = lower_half_patch(l0);
+        let row = |ops: &Operators, i, model| {
+            let mut row = Vec::new();
+            ops.pressure_laplacian_row(i, model, &mut row);
+            row
+        };
+        ops_at(&keep, l0, |ops| {
+            let fit = row(ops, centre, LaplacianModel::LeastSquares);
+            assert!(fit.iter().any(|&(_, a)| a < 0.0));
+            let positive = row(ops, centre, LaplacianModel::PositiveLeastSquares);
+            assert_eq!(positive, row(ops, centre, LaplacianModel::Koshizuka));
+        });
+        ops_at(&pos, l0, |ops| {
+            let positive = row(ops, c, LaplacianModel::PositiveLeastSquares);
+            assert_eq!(positive, row(ops, c, LaplacianModel::LeastSquares));
+            assert_ne!(positive, row(ops, c, LaplacianModel::Koshizuka));
         });
     }
 
@@ -536,6 +570,7 @@ mod tests {
                 LaplacianModel::Koshizuka,
                 LaplacianModel::HigherOrder,
                 LaplacianModel::LeastSquares,
+                LaplacianModel::PositiveLeastSquares,
             ] {
                 let mut row = Vec::new();
                 ops.pressure_laplacian_row(c, model, &mut row);

@@ -142,6 +142,20 @@ pub enum LaplacianModel {
     /// neighbourhood's negative coefficients let the pressure overshoot (docs/validation.md),
     /// at 2.3 times the cost per sub-step.
     LeastSquares,
+    /// The least-squares Laplacian where every coefficient of the fit is positive, the kernel sum
+    /// elsewhere: each row an M-matrix row (positive weights, a diagonal that dominates), as the
+    /// kernel sum's are, so the equation keeps its discrete maximum principle where the fit
+    /// would break it (a cut neighbourhood at the surface, [`super::lsmps`]). Not symmetric.
+    /// In the impact setting SPHERIC 10's impacts at h / 14 come out as the kernel sum's do,
+    /// within 0.45 sd, every member within 2 sd (docs/validation.md); not the default.
+    PositiveLeastSquares,
+}
+
+impl LaplacianModel {
+    /// Whether the pressure matrix is symmetric (else it is solved by BiCGSTAB).
+    pub fn is_symmetric(self) -> bool {
+        matches!(self, Self::Koshizuka | Self::HigherOrder)
+    }
 }
 
 /// Source term of the pressure Poisson equation.

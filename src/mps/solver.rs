@@ -27,9 +27,7 @@ use super::pressure::pcg::{self, Preconditioner};
 use super::pressure::reuse::FrozenMultigrid;
 use super::pressure::{self, NOT_UNKNOWN};
 use super::scene::{ParticleLayout, SceneConfig, SceneError};
-use super::scheme::{
-    self, GradientModel, LaplacianModel, PressureScheme, Relaxation, SchemeOptions, SourceModel,
-};
+use super::scheme::{self, GradientModel, PressureScheme, Relaxation, SchemeOptions, SourceModel};
 use super::sensor::Sensor;
 use super::{DIM, Vec2};
 use rayon::prelude::*;
@@ -775,7 +773,7 @@ impl Solver {
             self.settings.preconditioner,
             Preconditioner::Multigrid | Preconditioner::Auto
         );
-        let (solve, ppe_multigrid) = if opts.laplacian == LaplacianModel::LeastSquares {
+        let (solve, ppe_multigrid) = if !opts.laplacian.is_symmetric() {
             // Not symmetric: no conjugate gradient, and no hierarchy kept for one.
             let solve = bicgstab::solve(&system.matrix, &rhs, &mut x, tolerance, max_it);
             (solve, None)
