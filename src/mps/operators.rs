@@ -149,18 +149,28 @@ impl Operators<'_> {
     /// arrangement, a cut one included, where the corrected gradient is exact for linear ones.
     /// Falls back to the Koshizuka form where the neighbourhood cannot carry the fit.
     pub fn pressure_gradient_least_squares(&self, i: usize, p: &[f64]) -> Vec2 {
-        let pressure_pairs = || {
-            self.pairs(i)
-                .filter(|&(j, _, _, w)| j < self.n_pressure && w > 0.0)
-        };
-        let offsets: Vec<Vec2> = pressure_pairs().map(|(_, r_ij, ..)| r_ij).collect();
-        match Stencil::build(&offsets, self.lattice.re, self.lattice.lambda.sqrt()) {
-            Some(fit) => pressure_pairs()
+        match self.least_squares_fit(i) {
+            Some(fit) => self
+                .pressure_pairs(i)
                 .zip(fit.gradient)
                 .map(|((j, ..), g)| g * (p[j] - p[i]))
                 .sum(),
             None => self.pressure_gradient(i, p),
         }
+    }
+
+    /// i's pressure-carrying neighbours inside re, as [`Operators::pairs`] gives them.
+    fn pressure_pairs(&self, i: usize) -> impl Iterator<Item = (usize, Vec2, f64, f64)> + '_ {
+        self.pairs(i)
+            .filter(|&(j, _, _, w)| j < self.n_pressure && w > 0.0)
+    }
+
+    /// The LSMPS fit over [`Operators::pressure_pairs`], in their order; None where the
+    /// neighbourhood cannot carry it. Offsets scaled by about a spacing keep its moment matrix
+    /// of order one.
+    fn least_squares_fit(&self, i: usize) -> Option<Stencil> {
+        let offsets: Vec<Vec2> = self.pressure_pairs(i).map(|(_, r_ij, ..)| r_ij).collect();
+        Stencil::build(&offsets, self.lattice.re, self.lattice.lambda.sqrt())
     }
 
     /// Laplacian of a scalar: (2D / (lambda n0)) sum_j (phi_j - phi_i) w, over all neighbours
@@ -235,8 +245,8 @@ impl Operators<'_> {
     /// (j, c_j) with lap p_i = sum_j c_j (p_j - p_i), into `row` (cleared first):
     /// (2D / (lambda n0)) w for the kernel sum, (2D / (lambda_HL n0)) (re / r)^3 for the
     /// higher-order model, the least-squares fit's coefficient for [`LaplacianModel::LeastSquares`]
-    /// (and for [`LaplacianModel::PositiveLeastSquares`] where all of them are positive)
-    /// (the kernel sum where the neighbourhood cannot carry a fit).
+    /// and, where all of them are positive, for [`LaplacianModel::PositiveLeastSquares`]; the
+    /// kernel sum where the fit is refused or not positive.
     pub fn pressure_laplacian_row(
         &self,
         i: usize,
@@ -244,10 +254,7 @@ impl Operators<'_> {
         row: &mut Vec<(usize, f64)>,
     ) {
         row.clear();
-        let pressure_pairs = || {
-            self.pairs(i)
-                .filter(|&(j, _, _, w)| j < self.n_pressure && w > 0.0)
-        };
+        let pressure_pairs = || self.pressure_pairs(i);
         match model {
             LaplacianModel::Koshizuka => {}
             LaplacianModel::HigherOrder => {
@@ -260,10 +267,7 @@ impl Operators<'_> {
                 return;
             }
             LaplacianModel::LeastSquares | LaplacianModel::PositiveLeastSquares => {
-                let offsets: Vec<Vec2> = pressure_pairs().map(|(_, r_ij, ..)| r_ij).collect();
-                // Offsets scaled by about a spacing keep the moment matrix of order one.
-                let scale = self.lattice.lambda.sqrt();
-                if let Some(fit) = Stencil::build(&offsets, self.lattice.re, scale).filter(|fit| {
+                if let Some(fit) = self.least_squares_fit(i).filter(|fit| {
                     model == LaplacianModel::LeastSquares || fit.laplacian.iter().all(|&c| c > 0.0)
                 }) {
                     row.extend(pressure_pairs().map(|(j, ..)| j).zip(fit.laplacian));

@@ -7,7 +7,7 @@
 //! is Jacobi's. (A V-cycle of the multigrid of the symmetric part (A + A^T) / 2, rebuilt every
 //! sub-step, cost more than it saved and stalled where that part is not definite.)
 
-use super::pcg::{SolveReport, inverse_diagonal, multiply};
+use super::pcg::{SolveReport, inverse_diagonal, multiply, precondition_jacobi};
 use sprs::CsMat;
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
@@ -24,10 +24,7 @@ pub fn solve(
 ) -> SolveReport {
     let inverse_diagonal = inverse_diagonal(a);
     solve_with(a, b, x, tolerance, max_iterations, |r, z| {
-        z.iter_mut()
-            .zip(r)
-            .zip(&inverse_diagonal)
-            .for_each(|((z, r), d)| *z = r * d)
+        precondition_jacobi(&inverse_diagonal, r, z)
     })
 }
 

@@ -171,6 +171,14 @@ pub fn inverse_diagonal(a: &CsMat<f64>) -> Vec<f64> {
     inv
 }
 
+/// z = D^-1 r with `inverse_diagonal` = D^-1 (see [`inverse_diagonal`]).
+pub fn precondition_jacobi(inverse_diagonal: &[f64], r: &[f64], z: &mut [f64]) {
+    z.iter_mut()
+        .zip(r)
+        .zip(inverse_diagonal)
+        .for_each(|((z, r), d)| *z = r * d)
+}
+
 enum Precond {
     Jacobi(Vec<f64>),
     Ic(IncompleteCholesky),
@@ -194,11 +202,7 @@ impl Precond {
 
     fn apply(&mut self, r: &[f64], z: &mut [f64]) {
         match self {
-            Precond::Jacobi(inv) => z
-                .iter_mut()
-                .zip(r)
-                .zip(inv)
-                .for_each(|((z, r), d)| *z = r * *d),
+            Precond::Jacobi(inv) => precondition_jacobi(inv, r, z),
             Precond::Ic(ic) => ic.apply(r, z),
             Precond::Amg(amg, work) => amg.apply(work, r, z),
         }
