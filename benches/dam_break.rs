@@ -85,7 +85,7 @@ fn main() {
                 ..common::peers_dam_break(l0)
             };
             let mut settings = SolverSettings {
-                scheme: SchemeOptions::of(scheme),
+                scheme: SchemeOptions::of(scheme, scene.gravity, scene.fluid_depth),
                 courant,
                 ..Default::default()
             };
@@ -254,13 +254,7 @@ impl SolveFloor {
             .collect();
         let dt = solver.stable_dt();
         let compressibility = solver.settings().scheme.compressibility / (dt * dt);
-        let system = pressure::assemble(
-            &ops,
-            &surface,
-            solver.scene().density,
-            compressibility,
-            solver.settings().scheme.laplacian,
-        );
+        let system = pressure::assemble(&ops, &surface, solver.scene().density, compressibility);
         let n = system.particle_of.len();
         let x: Vec<f64> = (0..n).map(|i| 1.0 + (i % 7) as f64).collect();
         let mut y = vec![0.0; n];

@@ -65,17 +65,15 @@ fn run() {
             .map(|i| ops.is_surface(i, ops.number_density(i), l0))
             .collect();
         let dt = 1e-3;
-        let laplacian = solver.settings().scheme.laplacian;
         let assemble = median_ms(11, || {
             std::hint::black_box(pressure::assemble(
                 &ops,
                 &surface,
                 1000.0,
                 4.5e-10 / (dt * dt),
-                laplacian,
             ));
         });
-        let system = pressure::assemble(&ops, &surface, 1000.0, 4.5e-10 / (dt * dt), laplacian);
+        let system = pressure::assemble(&ops, &surface, 1000.0, 4.5e-10 / (dt * dt));
         let rhs: Vec<f64> = system
             .particle_of
             .iter()

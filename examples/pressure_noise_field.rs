@@ -9,11 +9,11 @@
 //! frequency bands; and how the sub-step jumps of the lower half's mean pressure go with the
 //! changes of the number of free-surface particles. The numbers are quoted in docs/validation.md.
 
-use mps_tank::mps::{Solver, SolverSettings, Vec2};
+use mps_tank::mps::{Solver, Vec2};
 use mps_tank::study::signal::mean;
 use mps_tank::study::validation::{
-    NOISE_END, NOISE_FROM, NOISE_SAMPLE, fluid_pressure_near, noise_and_amplitude, noise_scene,
-    smooth_and_residual, variant,
+    NOISE_END, NOISE_FROM, NOISE_SAMPLE, Variant, fluid_pressure_near, noise_and_amplitude,
+    noise_scene, smooth_and_residual,
 };
 
 /// Points in the fluid (tank frame, m): a column 3 cm from the left wall, below the sensor to
@@ -43,14 +43,10 @@ fn main() -> Result<(), String> {
         .map_or(Ok(0.01), |s| s.parse())
         .map_err(|e| format!("spacing: {e}"))?;
     let name = args.get(2).map_or("improved", |s| s.as_str());
-    let chosen = variant(name).ok_or_else(|| format!("unknown variant {name}"))?;
+    let chosen = Variant::parse(name)?;
     let (scene, motion) = noise_scene(l0);
     let rho_g = scene.density * scene.gravity;
-    let settings = SolverSettings {
-        scheme: chosen.options,
-        courant: chosen.courant,
-        ..Default::default()
-    };
+    let settings = chosen.settings(&scene);
     let mut solver = Solver::new(scene, settings).map_err(|e| e.to_string())?;
 
     // Sub-steps as `advance_to` takes them over 5 ms windows (equal pieces below the stable

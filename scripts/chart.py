@@ -1,7 +1,9 @@
-"""Speed against accuracy: every scheme variant (the two shipped schemes and each improvement
-switched on alone) at three particle spacings, five accuracy measures, each run timed. Writes
-docs/speed-accuracy.csv, docs/speed-accuracy.png (Pareto front marked) and the table between the
-`speed-accuracy` markers of docs/performance.md.
+"""Speed against accuracy: the shipped schemes and the settings a user can change on them (kernel
+radius, pair collision, sound speed, Courant number) at three particle spacings, five accuracy
+measures, each run timed. Writes docs/speed-accuracy.csv, docs/speed-accuracy.png (Pareto front
+marked) and the table between the `speed-accuracy` markers of docs/performance.md. Candidates
+that were measured and left the product (RECORDED) keep their rows in the CSV and on the chart,
+labelled with the commit whose code ran them; they are not re-run.
 
     scripts/chart                 (about 30 minutes on 2 cores; runs one case at a time so the
                                    timings are not disturbed by each other)
@@ -38,17 +40,20 @@ CASES = {
     "pressure-noise": "pressure noise (high-pass RMS / amplitude)",
     "impact-peak": "SPHERIC 10 impact peaks, RMS error of 2-member means",
 }
-VARIANTS = ["standard", "standard+mixed-source", "standard+shifting", "standard+symmetric-gradient", "improved",
-            "improved+symmetric-gradient", "improved-courant-0.5", "improved+sound-speed-20",
-            "improved+pair-collision", "improved+pair-collision+sound-speed-20",
-            "improved+pair-collision+sound-speed-10", "improved+radius-3.1",
+# Variants as `mps-study --list` names them: a scheme and the FMU's overrides.
+VARIANTS = ["standard", "improved", "improved+courant-0.5", "improved+sound-speed-20", "improved+pair-collision",
+            "improved+pair-collision+sound-speed-20", "improved+pair-collision+sound-speed-10", "improved+radius-3.1",
             "improved+radius-3.1+pair-collision", "improved+radius-2.6+pair-collision",
-            "improved+radius-2.9+pair-collision", "improved+pair-collision+sound-speed-10+compressed-density",
-            "improved+radius-2.4+pair-collision+sound-speed-8", "smooth"]
+            "improved+radius-2.9+pair-collision", "improved+radius-2.4+pair-collision+sound-speed-8", "smooth"]
+# Measured, not shipped: their code is at the commit named (docs/validation.md#candidates-not-shipped).
+RECORDED = {"standard+mixed-source": "c5b50d2", "standard+shifting": "c5b50d2",
+            "standard+symmetric-gradient": "c5b50d2", "improved+symmetric-gradient": "c5b50d2",
+            "improved+pair-collision+sound-speed-10+compressed-density": "c5b50d2"}
+DRAWN = VARIANTS + list(RECORDED)
 SPACINGS = [0.02, 0.0125, 0.01]  # each divides every tank dimension of the cases
 MARKERS = {"standard": "s", "standard+mixed-source": "^", "standard+shifting": "v",
            "standard+symmetric-gradient": "D", "improved": "o", "improved+symmetric-gradient": "X",
-           "improved-courant-0.5": "P", "improved+sound-speed-20": "*", "improved+pair-collision": "h",
+           "improved+courant-0.5": "P", "improved+sound-speed-20": "*", "improved+pair-collision": "h",
            "improved+pair-collision+sound-speed-20": "p", "improved+pair-collision+sound-speed-10": "8",
            "improved+radius-3.1": "<", "improved+radius-3.1+pair-collision": ">",
            "improved+radius-2.6+pair-collision": "d", "improved+radius-2.9+pair-collision": "H",
@@ -81,13 +86,14 @@ def plot(rows, path):
     axes.flat[-1].axis("off")  # five measures on six panels: the last holds the legend
     for ax, (case, title) in zip(axes.flat, CASES.items()):
         ok = [r for r in rows if r["case"] == case and r["error"] not in ("nan", "")]
-        for k, variant in enumerate(VARIANTS):
+        for k, variant in enumerate(DRAWN):
             pts = sorted(((float(r["wall_per_simulated_s"]), float(r["error"]), float(r["spacing_m"]))
                           for r in ok if r["variant"] == variant), key=lambda p: p[0])
             if not pts:
                 continue
+            label = f"{variant} (code at {RECORDED[variant]})" if variant in RECORDED else variant
             ax.plot([p[0] for p in pts], [max(p[1], 1e-5) for p in pts], marker=MARKERS[variant],
-                    color=COLOURS[k], label=variant, lw=1, ms=6)
+                    color=COLOURS[k], label=label, lw=1, ls=":" if variant in RECORDED else "-", ms=6)
             for x, y, l0 in pts:
                 ax.annotate(f"{l0:g}", (x, max(y, 1e-5)), fontsize=6, xytext=(3, 3), textcoords="offset points",
                             color="0.4")
@@ -141,7 +147,7 @@ def readme_table(rows):
     lines = ["| variant | l0 [m] | hydrostatic | period | dam-break front | pressure noise | impact peaks | "
              "wall s per sim. s (hydro / period / dam / noise / impact) |",
              "|---|---|---|---|---|---|---|---|"]
-    for variant in VARIANTS:
+    for variant in DRAWN:
         for l0 in SPACINGS:
             sel = {r["case"]: r for r in rows if r["variant"] == variant and float(r["spacing_m"]) == l0}
             if len(sel) < len(CASES):
@@ -154,7 +160,8 @@ def readme_table(rows):
             def wall(c):
                 w = sel[c]["wall_per_simulated_s"]
                 return "-" if w in ("nan", "") else f"{float(w):.1f}"
-            lines.append(f"| {variant} | {l0:g} | " + " | ".join(err(c) for c in CASES) + " | "
+            name = f"{variant} (code at {RECORDED[variant]})" if variant in RECORDED else variant
+            lines.append(f"| {name} | {l0:g} | " + " | ".join(err(c) for c in CASES) + " | "
                          + " / ".join(wall(c) for c in CASES) + " |")
     return "\n".join(lines) + "\n"
 
@@ -206,11 +213,12 @@ def main():
         print(f"{j['case']:>16} {j['variant']:>28} l0={j['spacing']:<6} error {r['error']:>12} "
               f"wall/sim {r['wall_per_simulated_s']:>8} s  {r['detail']}", flush=True)
     os.makedirs(os.path.join(ROOT, "docs"), exist_ok=True)
-    if a.merge and os.path.exists(csv_path):
+    if os.path.exists(csv_path):
+        # The recorded candidates' rows always stay; with --merge every row this run does not redo.
         redone = {(r["case"], r["variant"], float(r["spacing_m"])) for r in rows}
         with open(csv_path) as f:
             kept = [r for r in csv.DictReader(f) if (r["case"], r["variant"], float(r["spacing_m"])) not in redone
-                    and float(r["spacing_m"]) in SPACINGS]
+                    and float(r["spacing_m"]) in SPACINGS and (a.merge or r["variant"] in RECORDED)]
         rows = kept + rows
     fieldnames = []
     for r in rows:

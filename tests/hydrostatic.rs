@@ -21,10 +21,11 @@ fn check(
     sensor_tolerance: f64,
     window: (f64, f64),
 ) {
+    let options = SchemeOptions::of(scheme, scene.gravity, scene.fluid_depth);
     check_with(
         &format!("{name} {scheme:?}"),
         scene,
-        SchemeOptions::of(scheme),
+        options,
         sensor_tolerance,
         window,
     );

@@ -1,13 +1,13 @@
 //! Impact pressures against SPHERIC Test 10 (`tests/data/spheric10_impacts.csv`, the experiment's
 //! mean and sd over about 100 repetitions): a short, coarse ensemble of the lateral water impact
 //! (2 members at depth / 10 through the first three impacts), so that a regression to spiky
-//! pressures fails. It runs the settings for impact loads, the improved scheme with an artificial
-//! sound speed (`solver.sound_speed`: 20 m/s, and 10 m/s, about 10 sqrt(g h) for the 93 mm fill)
-//! and the pair collision, and the impact setting (`SchemeOptions::impact`: also the kernel of
-//! 2.4 l0, 8 m/s): the default scheme's impact 3 at this spacing (about 100 mbar,
-//! docs/validation.md) lies above the bound.
+//! pressures fails. It runs the impact scheme (`solver.scheme` = impact: the kernel of 2.4 l0, the
+//! pair collision and 8.4 sqrt(g h), 8.02 m/s for the 93 mm fill) and the improved scheme with an
+//! artificial sound speed (`solver.sound_speed` 20 and 10 m/s) with and without the pair
+//! collision: the default scheme's impact 3 at this spacing lies above the bound
+//! (docs/validation.md).
 
-use mps_tank::mps::{SchemeOptions, SolverSettings};
+use mps_tank::mps::{PressureScheme, SchemeOptions, SolverSettings};
 use mps_tank::study::reference;
 use mps_tank::study::spheric10;
 
@@ -38,10 +38,15 @@ fn first_impacts_stay_within_the_experiments_scatter_with_pair_collision_at_soun
     );
 }
 
-/// The impact setting (`SchemeOptions::impact`: 2.4 l0, the pair collision, 8 m/s).
+/// The impact scheme, as the FMU's `solver.scheme` = impact sets it for this fill.
 #[test]
-fn first_impacts_stay_within_the_experiments_scatter_in_the_impact_setting() {
-    check(SchemeOptions::impact(8.0));
+fn first_impacts_stay_within_the_experiments_scatter_in_the_impact_scheme() {
+    let scene = spheric10::scene(spheric10::DEPTH / 10.0);
+    check(SchemeOptions::of(
+        PressureScheme::Impact,
+        scene.gravity,
+        scene.fluid_depth,
+    ));
 }
 
 fn check(scheme: SchemeOptions) {

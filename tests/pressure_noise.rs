@@ -14,7 +14,7 @@ const VARIANTS: [&str; 2] = ["smooth", "improved+radius-3.1+pair-collision"];
 #[test]
 fn smooth_sloshing_pressure_is_quiet_in_the_smooth_scheme_and_with_the_widest_kernel() {
     for name in VARIANTS {
-        let variant = validation::variant(name).unwrap_or_else(|| panic!("no variant {name}"));
+        let variant = validation::Variant::parse(name).unwrap_or_else(|e| panic!("{e}"));
         let result = validation::run(Case::PressureNoise, &variant, 0.01)
             .unwrap_or_else(|e| panic!("{name}, pressure-noise case: {e}"));
         println!(

@@ -13,8 +13,8 @@ fn run(scheme: PressureScheme) -> SloshingPeriods {
 }
 
 fn run_in(scene: mps_tank::mps::SceneConfig, scheme: PressureScheme) -> SloshingPeriods {
-    let r =
-        sloshing_periods_in(scene, settings(scheme)).unwrap_or_else(|e| panic!("{scheme:?}: {e}"));
+    let settings = settings(scheme, &scene);
+    let r = sloshing_periods_in(scene, settings).unwrap_or_else(|e| panic!("{scheme:?}: {e}"));
     let each: Vec<String> = r
         .periods
         .iter()

@@ -9,7 +9,7 @@
 //! the experiment's:
 //!
 //! ```text
-//! mps-study --case spheric10 --members 8 --spacing 0.00465 [--variant improved]
+//! mps-study --case spheric10 --members 8 --spacing 0.00465 [--variant impact]
 //! mps-study --case spheric10 --member 3 --spacing 0.00465   (one member's peaks, one CSV
 //!                                                            line: scripts/spheric10.py)
 //! mps-study --case spheric10 --member 0 --spacing 0.00465 --trace 2.9 3.35
@@ -20,6 +20,7 @@
 //!                                                            peaks, one member per line)
 //! ```
 
+use mps_tank::mps::PressureScheme;
 use mps_tank::study::validation::{self, Case};
 use mps_tank::study::{output, spheric10};
 
@@ -45,12 +46,17 @@ fn main() {
     }
     if args.iter().any(|a| a == "--list") {
         let cases: Vec<_> = Case::ALL.iter().map(|c| c.name()).collect();
-        let variants: Vec<_> = validation::variants().iter().map(|v| v.name).collect();
+        println!("cases: {} spheric10", cases.join(" "));
         println!(
-            "cases: {}\nvariants: {}",
-            cases.join(" "),
-            variants.join(" ")
+            "variants: SCHEME(+MODIFIER)*, SCHEME one of {}; modifiers:",
+            PressureScheme::name_list()
         );
+        for (modifier, sets) in validation::MODIFIERS
+            .iter()
+            .chain([&validation::COURANT_MODIFIER])
+        {
+            println!("  +{modifier:<20} {sets}");
+        }
         return;
     }
     if value(&args, "--case") == Some("spheric10") {
@@ -61,8 +67,9 @@ fn main() {
         .and_then(Case::parse)
         .unwrap_or_else(|| fail("--case <name> is required (see --list)"));
     let variant = value(&args, "--variant")
-        .and_then(validation::variant)
-        .unwrap_or_else(|| fail("--variant <name> is required (see --list)"));
+        .map(validation::Variant::parse)
+        .unwrap_or_else(|| fail("--variant <name> is required (see --list)"))
+        .unwrap_or_else(|e| fail(&e));
     let spacing: f64 = value(&args, "--spacing")
         .and_then(|s| s.parse().ok())
         .filter(|s: &f64| *s > 0.0)
@@ -101,13 +108,9 @@ fn spheric10_ensemble(args: &[String]) {
         .and_then(|s| s.parse().ok())
         .filter(|m: &usize| *m > 0)
         .unwrap_or(8);
-    let variant = validation::variant(value(args, "--variant").unwrap_or("improved"))
-        .unwrap_or_else(|| fail("unknown --variant (see --list)"));
-    let settings = mps_tank::mps::SolverSettings {
-        scheme: variant.options,
-        courant: variant.courant,
-        ..Default::default()
-    };
+    let variant = validation::Variant::parse(value(args, "--variant").unwrap_or("impact"))
+        .unwrap_or_else(|e| fail(&e));
+    let settings = variant.settings(&spheric10::scene(spacing));
     if args.iter().any(|a| a == "--compare") {
         compare_from_stdin();
         return;

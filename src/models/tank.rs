@@ -15,8 +15,8 @@ use crate::modal::{self, ModalSettings, ModalTank};
 use crate::mps::kinematics::{HermiteMotion, TankKinematics, TankPose};
 use crate::mps::physics::ParticleTank;
 use crate::mps::scene::default_probes::{self, GAUGE_X_FRACTION, SENSOR_Z_FRACTION};
-use crate::mps::scheme::{IMPACT_KERNEL_RADIUS, SMOOTH_KERNEL_RADIUS};
-use crate::mps::{PressureScheme, SceneConfig, SchemeOptions, Solver, SolverSettings, Vec2};
+use crate::mps::scheme::{IMPACT_KERNEL_RADIUS, SMOOTH_KERNEL_RADIUS, SchemeChoice};
+use crate::mps::{PressureScheme, SceneConfig, Solver, SolverSettings, Vec2};
 use crate::physics::{Quantity, STEEPNESS_LIMIT, TankPhysics};
 
 pub const GUID: &str = "{6d3c1f0e-5b1a-4c7e-9a52-8f3e2b7d4a10}";
@@ -556,11 +556,14 @@ impl MpsTank {
 
     fn settings(&self) -> SolverSettings {
         SolverSettings {
-            scheme: SchemeOptions::of(self.scheme)
-                .with_sound_speed(self.sound_speed)
-                .with_pair_collision(self.pair_collision)
-                .with_kernel_radius(self.kernel_radius)
-                .with_density_feedback_time(self.density_feedback_time),
+            scheme: SchemeChoice {
+                scheme: self.scheme,
+                kernel_radius: self.kernel_radius,
+                pair_collision: self.pair_collision,
+                sound_speed: self.sound_speed,
+                density_feedback_time: self.density_feedback_time,
+            }
+            .options(self.scene.gravity, self.scene.fluid_depth),
             courant: self.courant,
             threads: self.threads.max(0) as usize,
             ..Default::default()

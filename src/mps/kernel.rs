@@ -6,20 +6,6 @@ pub fn weight(r: f64, re: f64) -> f64 {
     if r > 0.0 && r < re { re / r - 1.0 } else { 0.0 }
 }
 
-/// Pair weight of the higher-order Laplacian (HL) of Khayyer & Gotoh (2010, Appl. Ocean Res.
-/// 32): the Laplacian of the kernel-derivative gradient, d2w/dr2 - (1/r) dw/dr = 3 re / r^3
-/// for w = re/r - 1 in 2D. Only its shape matters here, (re / r)^3: the operator is normalised
-/// on the lattice ([`LatticeConstants::higher_order_lambda`]) like the standard model.
-#[inline]
-pub fn higher_order_laplacian_weight(r: f64, re: f64) -> f64 {
-    if r > 0.0 && r < re {
-        let q = re / r;
-        q * q * q
-    } else {
-        0.0
-    }
-}
-
 /// Constants of the kernel on the perfect initial lattice, computed (never tabulated) so that
 /// every operator is exact on it. Tested against the published table in `tests/data/lattice_constants.csv`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -30,10 +16,6 @@ pub struct LatticeConstants {
     pub n0: f64,
     /// lambda = sum r^2 w / sum w [m^2], the Laplacian normalisation.
     pub lambda: f64,
-    /// sum r^2 k / sum w [m^2] for the higher-order Laplacian's weight k: the normalisation
-    /// that makes (2D / (lambda_HL n0)) sum_j (phi_j - phi_i) k exact for quadratic fields on
-    /// the lattice, as the standard model's lambda does for its own weight.
-    pub higher_order_lambda: f64,
     /// Number of neighbours inside re.
     pub neighbours: usize,
     /// d(n / n0) / d(volumetric strain) of the lattice under a small affine compression: the
@@ -48,7 +30,7 @@ impl LatticeConstants {
     pub fn for_lattice(dim: usize, l0: f64, re_over_l0: f64) -> Self {
         let re = re_over_l0 * l0;
         let reach = re_over_l0.ceil() as i64;
-        let (mut n0, mut r2w, mut r2k, mut count, mut response) = (0.0, 0.0, 0.0, 0usize, 0.0);
+        let (mut n0, mut r2w, mut count, mut response) = (0.0, 0.0, 0usize, 0.0);
         let kz = if dim == 3 { reach } else { 0 };
         for i in -reach..=reach {
             for j in -reach..=reach {
@@ -61,7 +43,6 @@ impl LatticeConstants {
                     if w > 0.0 {
                         n0 += w;
                         r2w += r2 * w;
-                        r2k += r2 * higher_order_laplacian_weight(r2.sqrt(), re);
                         count += 1;
                         // Distances shrink by e / dim under a volumetric strain e, and
                         // -r dw/dr = re / r.
@@ -74,7 +55,6 @@ impl LatticeConstants {
             re,
             n0,
             lambda: r2w / n0,
-            higher_order_lambda: r2k / n0,
             neighbours: count,
             compression_response: response / n0,
         }

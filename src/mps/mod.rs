@@ -3,7 +3,6 @@
 pub mod error;
 pub mod kernel;
 pub mod kinematics;
-pub mod lsmps;
 pub mod measure;
 pub mod neighbours;
 pub mod operators;
@@ -17,6 +16,7 @@ pub mod scheme;
 pub mod sensor;
 pub mod solver;
 pub mod state;
+pub mod step;
 
 pub use error::SolverError;
 pub use kinematics::{TankKinematics, TankMotion, TankPose};

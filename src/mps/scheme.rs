@@ -1,41 +1,44 @@
 //! Pressure schemes: the baseline of Koshizuka & Oka, the improved combination and the smooth
 //! one built on it. Every constant and choice lives here, each with the paper it comes from.
 
-/// The selectable schemes. The default is the smooth one: its wall pressure is smooth in time
-/// and every accuracy check holds in it; impact peaks take the improved scheme.
+/// The selectable schemes, each a fixed bundle of [`SchemeOptions`] (the impact scheme's sound
+/// speed follows the fill). The default is the smooth one: every accuracy check holds in it and
+/// its wall pressure is quiet in time; impact peaks take the impact scheme.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum PressureScheme {
-    /// Koshizuka & Oka (1996) in the stabilised textbook form (Koshizuka, Shibata & Murotani 2018):
-    /// PND source with relaxation 0.2, Koshizuka et al. (1998) gradient.
+    /// Koshizuka & Oka (1996) in the stabilised textbook form (Koshizuka, Shibata & Murotani
+    /// 2018): density source with relaxation 0.2, Koshizuka et al. (1998) gradient. The
+    /// published reference.
     Standard,
-    /// The combination of published improvements that measures best on the validation cases.
+    /// The mixed source (Tanaka & Masunaga 2010) with velocity-scaled particle shifting on the
+    /// compact kernel: the fastest scheme that holds every global check.
     Improved,
-    /// The improved scheme made quiet for smooth wall-pressure histories: a wider kernel, the
-    /// pair collision and a density feedback of fixed time ([`SchemeOptions::smooth`]).
+    /// The improved scheme made quiet for smooth wall-pressure histories ([`SchemeOptions::smooth`]).
     #[default]
     Smooth,
+    /// The improved scheme for impact peaks ([`SchemeOptions::impact`]), its sound speed from
+    /// the fill's depth ([`impact_sound_speed`]).
+    Impact,
 }
 
 impl PressureScheme {
     /// Every scheme, in the order of its index.
-    pub const ALL: [PressureScheme; 3] = [Self::Standard, Self::Improved, Self::Smooth];
+    pub const ALL: [PressureScheme; 4] =
+        [Self::Standard, Self::Improved, Self::Smooth, Self::Impact];
 
-    /// The name a scene file and the study variants use.
+    /// The name a scene file and the study runner use.
     pub fn name(self) -> &'static str {
         match self {
             Self::Standard => "standard",
             Self::Improved => "improved",
             Self::Smooth => "smooth",
+            Self::Impact => "impact",
         }
     }
 
     /// The index of the FMU's `solver.scheme` enumeration.
     pub fn index(self) -> i32 {
-        match self {
-            Self::Standard => 0,
-            Self::Improved => 1,
-            Self::Smooth => 2,
-        }
+        self as i32
     }
 
     /// One line on what the scheme is, for the FMU's enumeration.
@@ -44,6 +47,7 @@ impl PressureScheme {
             Self::Standard => "Koshizuka & Oka (1996), textbook form",
             Self::Improved => "Mixed source, particle shifting",
             Self::Smooth => "Improved with kernel 2.6, pair collision, feedback time 0.02 s",
+            Self::Impact => "Improved with kernel 2.4, pair collision, sound speed 8.4 sqrt(g h)",
         }
     }
 
@@ -55,7 +59,7 @@ impl PressureScheme {
         Self::ALL.into_iter().find(|s| s.index() == index)
     }
 
-    /// "\"standard\", \"improved\", \"smooth\"", for error messages.
+    /// "\"standard\", \"improved\", ...", for error messages.
     pub fn name_list() -> String {
         let names: Vec<String> = Self::ALL
             .iter()
@@ -64,7 +68,7 @@ impl PressureScheme {
         names.join(", ")
     }
 
-    /// "0 (standard), 1 (improved) or 2 (smooth)", for error messages.
+    /// "0 (standard), 1 (improved), ... or 3 (impact)", for error messages.
     pub fn index_list() -> String {
         let items: Vec<String> = Self::ALL
             .iter()
@@ -78,19 +82,17 @@ impl PressureScheme {
 /// Kernel radius of the smooth scheme, in spacings (20 lattice neighbours).
 pub const SMOOTH_KERNEL_RADIUS: f64 = 2.6;
 
-/// Kernel radius of the impact setting ([`SchemeOptions::impact`]), in spacings: the 20 lattice
-/// neighbours of the smooth scheme, with the ring at sqrt(5) l0 weighted 0.07 (0.16 at 2.6 l0).
+/// Kernel radius of the impact scheme, in spacings: the smooth scheme's 20 lattice neighbours
+/// with the outer ring (sqrt(5) l0) weighted less, which keeps impact peaks from spiking.
 pub const IMPACT_KERNEL_RADIUS: f64 = 2.4;
 
-/// The impact setting's artificial sound speed in long-wave speeds sqrt(g h) of the fill. The
+/// The impact scheme's artificial sound speed in long-wave speeds sqrt(g h) of the fill. The
 /// weakly compressible rule takes about ten times the flow's speed (Monaghan 1994), and the
-/// speeds of sloshing are about sqrt(g h); SPHERIC 10 was validated at 8 m/s for its 93 mm fill,
-/// 8.4 sqrt(g h). The fill then compresses by g h / c^2 = 1.4 % at the bottom. At 7.5 m/s the
-/// first impact at depth / 20 scatters as widely and the second comes out lower; at 7 m/s two
-/// impact means fall more than one sd low (docs/validation.md#the-impact-setting).
+/// speeds of sloshing are about sqrt(g h); the factor is the one validated on SPHERIC 10
+/// (docs/validation.md#impact-pressures).
 pub const IMPACT_SOUND_SPEED_PER_WAVE_SPEED: f64 = 8.4;
 
-/// The impact setting's sound speed for a fill of `depth` under `gravity` \[m/s\].
+/// The impact scheme's sound speed for a fill of `depth` under `gravity` \[m/s\].
 pub fn impact_sound_speed(gravity: f64, depth: f64) -> f64 {
     IMPACT_SOUND_SPEED_PER_WAVE_SPEED * (gravity * depth).sqrt()
 }
@@ -99,105 +101,24 @@ pub fn impact_sound_speed(gravity: f64, depth: f64) -> f64 {
 /// so that 1 ms and 10 ms communication steps give the same pressures.
 pub const SMOOTH_FEEDBACK_TIME: f64 = 0.02;
 
-/// How the pressure gradient is evaluated.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum GradientModel {
-    /// (p_j - p_min) form, Koshizuka et al. (1998).
-    Koshizuka,
-    /// Antisymmetric pair forces (p_i + p_j), after Khayyer & Gotoh (2008) CMPS.
-    Symmetric,
-    /// (p_j - p_min) with the first-order correction matrix, Khayyer & Gotoh (2011).
-    Corrected,
-    /// (p_i + p_j - 2 p_min) form: every pair force repulsive, nearly equal and opposite, and
-    /// the Koshizuka form on a full lattice ([`Operators::pressure_gradient_pair_sum`](super::operators::Operators::pressure_gradient_pair_sum)).
-    PairSum,
-    /// The least-squares gradient of LSMPS (Tamai & Koshizuka 2014,
-    /// [`Operators::pressure_gradient_least_squares`](super::operators::Operators::pressure_gradient_least_squares)):
-    /// exact for quadratic fields on any arrangement; with [`LaplacianModel::LeastSquares`] the
-    /// pressure equation and the correction use one fit. Measured and not used: with it
-    /// SPHERIC 10's impact means read 3-15 experimental sd high at h / 14, and one member of 8 stops
-    /// with an unconverged pressure solve (docs/validation.md).
-    LeastSquares,
-}
-
-/// The Laplacian of the pressure Poisson equation (the viscous term keeps the standard one).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum LaplacianModel {
-    /// (2D / (lambda n0)) sum_j (p_j - p_i) w (Koshizuka & Oka 1996).
-    Koshizuka,
-    /// The same sum with the pair weight (re / r)^3 of the higher-order Laplacian (HL, Khayyer
-    /// & Gotoh 2010, Appl. Ocean Res. 32), normalised on the lattice
-    /// ([`LatticeConstants::higher_order_lambda`](super::kernel::LatticeConstants::higher_order_lambda)).
-    /// Measured and not used: pressure noise in smooth sloshing 14.8 % against 14.9 %, and
-    /// SPHERIC 10's impact peaks within the members' scatter of the kernel Laplacian's
-    /// (docs/validation.md).
-    HigherOrder,
-    /// The least-squares Laplacian of LSMPS (Tamai & Koshizuka 2014, [`super::lsmps`]): each
-    /// row from a quadratic fit over the particle's pressure-carrying neighbours, exact for
-    /// quadratic fields on any arrangement, also where the neighbourhood is cut by a wall or the
-    /// surface. The matrix is not symmetric; it is solved by BiCGSTAB. The fit's own weight
-    /// (1 - r / re)^2 replaces the kernel's; the gradient and the source keep theirs. Measured
-    /// and not used: in the impact setting five of eight members strike at 3.2-10.6 times the
-    /// experiment's mean on one of SPHERIC 10's impacts 2-4 at h / 14, where a cut
-    /// neighbourhood's negative coefficients let the pressure overshoot (docs/validation.md),
-    /// at 2.3 times the cost per sub-step.
-    LeastSquares,
-    /// The least-squares Laplacian where every coefficient of the fit is positive, the kernel sum
-    /// elsewhere: each row an M-matrix row (positive weights, a diagonal that dominates), as the
-    /// kernel sum's are, so the equation keeps its discrete maximum principle where the fit
-    /// would break it (a cut neighbourhood at the surface, [`super::lsmps`]). Not symmetric.
-    /// In the impact setting SPHERIC 10's impacts at h / 14 come out as the kernel sum's do,
-    /// within 0.45 sd, every member within 2 sd (docs/validation.md); not the default.
-    PositiveLeastSquares,
-}
-
-impl LaplacianModel {
-    /// Whether the pressure matrix is symmetric (else it is solved by BiCGSTAB).
-    pub fn is_symmetric(self) -> bool {
-        matches!(self, Self::Koshizuka | Self::HigherOrder)
-    }
-}
-
 /// Source term of the pressure Poisson equation.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum SourceModel {
     /// gamma (n* - n0) / (n0 dt^2): density deviation only (Koshizuka & Oka 1996).
     Density { relaxation: Relaxation },
     /// -(div u*)/dt + gamma (n* - n0)/(n0 dt^2): velocity divergence with a weak density
-    /// feedback (Tanaka & Masunaga 2010). With `corrected_divergence` the divergence carries the
-    /// first-order correction matrix ([`Operators::divergence_corrected`](super::operators::Operators::divergence_corrected)),
-    /// exact for any linear velocity field on any arrangement. Measured and not used: pressure
-    /// noise in smooth sloshing 16.4 % against 15-16 % with the plain divergence
-    /// (docs/validation.md): the noise is not the divergence model's first-order error.
-    Mixed {
-        relaxation: Relaxation,
-        corrected_divergence: bool,
-    },
-    /// (1/n0)(Dn*/Dt)/dt with the kernel's derivative (higher-order source, HS: Khayyer &
-    /// Gotoh 2009, Coastal Eng. J. 51) and a density feedback; with `error_compensation` also
-    /// the error-compensating source (ECS, Khayyer & Gotoh 2011, J. Comput. Phys. 230), whose two
-    /// terms scale with the error itself, |d| r/dt + |r dt| d/dt^2 (d the density deviation, r
-    /// the rate), added to the `relaxation` feedback share d/dt^2. Measured and not used: pressure noise
-    /// in smooth sloshing 49 % (47.5 % with ECS) against Mixed's 16 % (docs/validation.md).
-    HigherOrder {
-        relaxation: Relaxation,
-        error_compensation: bool,
-    },
+    /// feedback (Tanaka & Masunaga 2010).
+    Mixed { relaxation: Relaxation },
 }
 
 /// The share of the density deviation a source feeds back in one sub-step.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Relaxation {
     /// The same share every sub-step (Tanaka & Masunaga 2010's fixed gamma). The deviation then
-    /// decays over dt / share, a time that changes with the sub-step: an FMU stepped at 1 ms and
-    /// at 10 ms takes different sub-steps and holds a slightly different compression.
+    /// decays over dt / share, a time that changes with the sub-step.
     PerSubStep(f64),
     /// A share dt / tau, so that the deviation decays over the fixed time tau \[s\] whatever the
-    /// sub-step: the source becomes (-div u + deviation / tau) / dt, a velocity divergence that
-    /// returns the density to n0 in tau. With the 2.6 l0 kernel and the pair collision, tau =
-    /// 0.02 s (0.05 at a 1 ms sub-step) brings the 1 ms against 10 ms communication-step check
-    /// from 3.67 to 2.77 % of hydrostatic; at 3.1 l0 it raises the pressure noise from 3.3 to
-    /// 5.2 % (docs/validation.md#a-density-feedback-with-a-fixed-time-constant).
+    /// sub-step: an FMU stepped at 1 ms and at 10 ms then holds the same compression.
     TimeConstant(f64),
 }
 
@@ -211,54 +132,40 @@ impl Relaxation {
     }
 }
 
-/// All switches of a scheme; the chart and stability scripts toggle them one at a time.
+/// All switches of a scheme.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SchemeOptions {
-    pub gradient: GradientModel,
-    pub laplacian: LaplacianModel,
     pub source: SourceModel,
     /// Particle shifting coefficient A (Lind et al. 2012, adapted to MPS; 0 disables it): the
     /// shift is -D grad C with D = min(A l0 |u - u_tank| dt, SHIFTING_MAX_DIFFUSION l0^2),
     /// velocity-scaled after Skillen et al. (2013) so that slow flows are hardly shifted (a
-    /// constant D shortens the first sloshing period by 3-5 % at l0 = 0.01 m). The cap keeps the
-    /// shift of fast flows within the neighbour-list skin (without it the dam break takes 50 %
-    /// more sub-steps). With A = 8 the improved scheme's period error is -1.9 %, its calm-tank
-    /// pressure error 1.2-2.3 % and its pressure noise in smooth sloshing 14 % (docs/validation.md).
+    /// constant D shortens the sloshing period). The cap keeps the shift of fast flows within
+    /// the neighbour-list skin.
     pub shifting: f64,
     /// Fluid compressibility in the PPE diagonal [1/Pa] (textbook value for water 4.5e-10).
     pub compressibility: f64,
     /// Artificial sound speed c \[m/s\]: when set, the compressibility is 1 / (rho c^2) in place
     /// of `compressibility`. Either way the PPE carries it as the compressible continuity
     /// equation, (alpha / dt^2) (p - p_old) on the left (Lee, Park, Kim & Hwang 2011, CMAME
-    /// 200: compressibility against the impact spikes; Ikari, Khayyer & Gotoh 2015 for the
-    /// pressure-rate form). The Laplacian's diagonal is about 13 / (rho l0^2); alpha / dt^2 is
-    /// 1 / (rho c^2 dt^2), so the term matters once c dt is about l0: at water's own value
-    /// (c = 1500 m/s) it is negligible, at a sound speed ten to thirty times the flow speed it
-    /// lets an impact build its pressure over a few sub-steps instead of one.
+    /// 200: compressibility against impact spikes). The term matters once c dt is about l0: a
+    /// sound speed ten times the flow speed lets an impact build its pressure over a few
+    /// sub-steps instead of one.
     pub sound_speed: Option<f64>,
     /// Dynamic particle collision after the pressure correction (Jandaghian, Krimi, Zarrati &
     /// Shakibaeinia 2021, [`pair_collision`](super::pair_collision)); `None` disables it.
     pub pair_collision: Option<PairCollision>,
     /// Effective radius re of every operator, in spacings (one neighbour list): 2.1 reaches
-    /// the 12 nearest lattice neighbours, 2.6 the 20 nearest, 3.1 the 28 nearest. The wider
+    /// the 12 nearest lattice neighbours, 2.6 the 20 nearest, 3.1 the 28 nearest. A wider
     /// kernel averages each operator over more particles, so a disordered arrangement disturbs
-    /// it less: in smooth sloshing at 0.01 m the pressure noise drops from 15 % to 3.7 % at 2.6
-    /// and 3.3 % at 3.1 with the pair collision, for about 1.3 and 1.7-1.9 times the cost of a
-    /// sub-step; it is not for impact peaks (docs/validation.md#pressure-noise).
+    /// it less, at a higher cost per sub-step.
     pub kernel_radius: f64,
     /// The pressure correction accelerates a particle as the liquid it is under an artificial
     /// sound speed: compressed by e = alpha p, it is denser by (1 + e), and the kernel-sum
-    /// gradients read the compressed arrangement as (1 + kappa e) times the true gradient
-    /// ([`compression_response`](super::kernel::LatticeConstants::compression_response); the
-    /// corrected gradient normalises that away), so both are divided out. Without it a
-    /// compressed column holds its weight with a pressure gradient too small by those factors.
-    /// A wall particle's density target, too, counts only its fluid neighbours' share of the
-    /// compression, as the rigid wall does not compress. At c = 10 m/s the 0.4 m calm tank then
-    /// reads within 1.9 % of the compressed liquid's hydrostatic pressure, in the improved and
-    /// the smooth scheme (without the option 3.8 % below it; without the wall share the smooth
-    /// scheme 4.3 % below). Part of the smooth scheme, not of the
-    /// impact setting: it raises SPHERIC 10's impacts 3-4 by about 1 sd
-    /// (docs/validation.md#impact-pressures).
+    /// gradient reads the compressed arrangement as (1 + kappa e) times the true gradient
+    /// ([`compression_response`](super::kernel::LatticeConstants::compression_response)), so
+    /// both are divided out; a wall particle's density target counts only its fluid neighbours'
+    /// share of the compression, as the rigid wall does not compress. Without it a compressed
+    /// column holds its weight with too small a pressure gradient.
     pub density_follows_compression: bool,
 }
 
@@ -273,8 +180,6 @@ pub struct PairCollision {
 impl SchemeOptions {
     pub fn standard() -> Self {
         Self {
-            gradient: GradientModel::Koshizuka,
-            laplacian: LaplacianModel::Koshizuka,
             source: SourceModel::Density {
                 relaxation: Relaxation::PerSubStep(0.2),
             },
@@ -289,27 +194,18 @@ impl SchemeOptions {
 
     pub fn improved() -> Self {
         Self {
-            gradient: GradientModel::Koshizuka,
-            laplacian: LaplacianModel::Koshizuka,
             source: SourceModel::Mixed {
                 relaxation: Relaxation::PerSubStep(0.05),
-                corrected_divergence: false,
             },
             shifting: 8.0,
-            compressibility: 4.5e-10,
-            sound_speed: None,
-            pair_collision: None,
-            kernel_radius: 2.1,
-            density_follows_compression: false,
+            ..Self::standard()
         }
     }
 
     /// The improved scheme with the wide kernel ([`SMOOTH_KERNEL_RADIUS`]), the pair collision
     /// at its published onset, a density feedback of fixed time ([`SMOOTH_FEEDBACK_TIME`]) and
-    /// the density following a soft liquid's compression. Each piece is measured in
-    /// docs/validation.md#pressure-noise: in smooth sloshing at 0.01 m the pressure noise is
-    /// 3-4 % against the improved scheme's 15 %, for 1.3-1.4 times the cost of a sub-step.
-    /// Not for impact peaks: with a sound speed SPHERIC 10's first impact comes out high.
+    /// the density following a soft liquid's compression: a quiet wall pressure in smooth
+    /// sloshing (docs/validation.md#pressure-noise). Not for impact peaks.
     pub fn smooth() -> Self {
         Self {
             pair_collision: Some(PairCollision { onset: 1.0 }),
@@ -320,13 +216,10 @@ impl SchemeOptions {
         .with_density_feedback_time(SMOOTH_FEEDBACK_TIME)
     }
 
-    /// The setting for impact peaks: the improved scheme with a kernel of
-    /// [`IMPACT_KERNEL_RADIUS`], the pair collision at its published onset and the artificial
-    /// `sound_speed` (about [`IMPACT_SOUND_SPEED_PER_WAVE_SPEED`] sqrt(g h) for a fill of depth
-    /// h, [`impact_sound_speed`]). Its SPHERIC 10 ensembles put every impact's mean within
-    /// 0.71 experimental sd of the experiment's at depth / 14 and / 20 (16 members each); its
-    /// soft liquid rings (pressure noise 9.4 % in smooth sloshing at 0.01 m), so it is not for
-    /// smooth pressure histories (docs/validation.md#the-impact-setting).
+    /// The impact scheme: the improved scheme with a kernel of [`IMPACT_KERNEL_RADIUS`], the
+    /// pair collision at its published onset and the artificial `sound_speed` (for a fill of
+    /// depth h, [`impact_sound_speed`]). Its soft liquid rings acoustically, so it is not for
+    /// smooth pressure histories (docs/validation.md#impact-pressures).
     pub fn impact(sound_speed: f64) -> Self {
         Self {
             kernel_radius: IMPACT_KERNEL_RADIUS,
@@ -336,11 +229,26 @@ impl SchemeOptions {
         }
     }
 
-    /// These options with the artificial sound speed a user sets, where 0 means none (water's
-    /// own compressibility); a negative value is kept for validation to refuse.
+    /// The options of `scheme` for a fill of `depth` under `gravity` (only the impact scheme's
+    /// sound speed depends on them).
+    pub fn of(scheme: PressureScheme, gravity: f64, depth: f64) -> Self {
+        match scheme {
+            PressureScheme::Standard => Self::standard(),
+            PressureScheme::Improved => Self::improved(),
+            PressureScheme::Smooth => Self::smooth(),
+            PressureScheme::Impact => Self::impact(impact_sound_speed(gravity, depth)),
+        }
+    }
+
+    /// These options with the artificial sound speed a user sets, where 0 means the scheme's
+    /// own; a negative value is kept for validation to refuse.
     pub fn with_sound_speed(self, sound_speed: f64) -> Self {
         Self {
-            sound_speed: (sound_speed != 0.0).then_some(sound_speed),
+            sound_speed: if sound_speed == 0.0 {
+                self.sound_speed
+            } else {
+                Some(sound_speed)
+            },
             ..self
         }
     }
@@ -362,8 +270,8 @@ impl SchemeOptions {
     }
 
     /// These options with the density feedback's time constant a user sets \[s\], where 0 means
-    /// the scheme's own (a fixed share per sub-step); a value that is not positive and finite
-    /// is kept for validation to refuse.
+    /// the scheme's own; a value that is not positive and finite is kept for validation to
+    /// refuse.
     pub fn with_density_feedback_time(self, tau: f64) -> Self {
         if tau == 0.0 {
             return self;
@@ -374,9 +282,9 @@ impl SchemeOptions {
     /// These options with the density feedback's relaxation replaced, whatever the source.
     pub fn with_relaxation(mut self, relaxation: Relaxation) -> Self {
         match &mut self.source {
-            SourceModel::Density { relaxation: r }
-            | SourceModel::Mixed { relaxation: r, .. }
-            | SourceModel::HigherOrder { relaxation: r, .. } => *r = relaxation,
+            SourceModel::Density { relaxation: r } | SourceModel::Mixed { relaxation: r } => {
+                *r = relaxation
+            }
         }
         self
     }
@@ -384,9 +292,7 @@ impl SchemeOptions {
     /// The density feedback's relaxation, whatever the source.
     pub fn relaxation(&self) -> Relaxation {
         match self.source {
-            SourceModel::Density { relaxation }
-            | SourceModel::Mixed { relaxation, .. }
-            | SourceModel::HigherOrder { relaxation, .. } => relaxation,
+            SourceModel::Density { relaxation } | SourceModel::Mixed { relaxation } => relaxation,
         }
     }
 
@@ -408,13 +314,41 @@ impl SchemeOptions {
         self.sound_speed
             .map_or(self.compressibility, |c| 1.0 / (density * c * c))
     }
+}
 
+/// A scheme as a user chooses it: one of the shipped schemes and overrides of its settings,
+/// each 0 for the scheme's own (the FMU's `solver.*` parameters, a scene file's `[solver]`, the
+/// study runner's variants).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SchemeChoice {
+    pub scheme: PressureScheme,
+    /// Kernel radius in spacings ([`SchemeOptions::with_kernel_radius`]).
+    pub kernel_radius: f64,
+    /// Pair-collision onset in spacings, [`NO_PAIR_COLLISION`] for none
+    /// ([`SchemeOptions::with_pair_collision`]).
+    pub pair_collision: f64,
+    /// Artificial sound speed \[m/s\] ([`SchemeOptions::with_sound_speed`]).
+    pub sound_speed: f64,
+    /// Density feedback time \[s\] ([`SchemeOptions::with_density_feedback_time`]).
+    pub density_feedback_time: f64,
+}
+
+impl SchemeChoice {
+    /// The chosen scheme with its defaults.
     pub fn of(scheme: PressureScheme) -> Self {
-        match scheme {
-            PressureScheme::Standard => Self::standard(),
-            PressureScheme::Improved => Self::improved(),
-            PressureScheme::Smooth => Self::smooth(),
+        Self {
+            scheme,
+            ..Default::default()
         }
+    }
+
+    /// The options for a fill of `depth` under `gravity`.
+    pub fn options(&self, gravity: f64, depth: f64) -> SchemeOptions {
+        SchemeOptions::of(self.scheme, gravity, depth)
+            .with_sound_speed(self.sound_speed)
+            .with_pair_collision(self.pair_collision)
+            .with_kernel_radius(self.kernel_radius)
+            .with_density_feedback_time(self.density_feedback_time)
     }
 }
 
@@ -508,7 +442,6 @@ mod tests {
             SchemeOptions {
                 source: SourceModel::Mixed {
                     relaxation: Relaxation::PerSubStep(0.1),
-                    corrected_divergence: false,
                 },
                 ..impact
             }
@@ -555,15 +488,59 @@ mod tests {
             assert_eq!(PressureScheme::from_name(scheme.name()), Some(scheme));
             assert_eq!(PressureScheme::from_index(scheme.index()), Some(scheme));
         }
-        assert_eq!(PressureScheme::from_index(3), None);
+        assert_eq!(PressureScheme::from_index(4), None);
         assert_eq!(
             PressureScheme::index_list(),
-            "0 (standard), 1 (improved) or 2 (smooth)"
+            "0 (standard), 1 (improved), 2 (smooth) or 3 (impact)"
         );
         assert_eq!(
             PressureScheme::name_list(),
-            "\"standard\", \"improved\", \"smooth\""
+            "\"standard\", \"improved\", \"smooth\", \"impact\""
         );
+    }
+
+    #[test]
+    fn the_impact_scheme_takes_its_sound_speed_from_the_fill_and_keeps_overrides() {
+        // SPHERIC 10's 93 mm fill: 8.4 sqrt(9.81 x 0.093) = 8.02 m/s.
+        let own = SchemeOptions::of(PressureScheme::Impact, 9.81, 0.093);
+        let c = own.sound_speed.expect("a sound speed");
+        assert!((c - 8.4 * (9.81f64 * 0.093).sqrt()).abs() < 1e-12 && (c - 8.02).abs() < 0.01);
+        assert_eq!(own, SchemeOptions::impact(c));
+        assert_eq!(
+            SchemeOptions {
+                kernel_radius: IMPACT_KERNEL_RADIUS,
+                pair_collision: Some(PairCollision { onset: 1.0 }),
+                sound_speed: Some(c),
+                ..SchemeOptions::improved()
+            },
+            own
+        );
+        // 0 keeps each of the scheme's own; anything else overrides it.
+        assert_eq!(
+            own.with_sound_speed(0.0)
+                .with_kernel_radius(0.0)
+                .with_pair_collision(0.0),
+            own
+        );
+        let overridden = own
+            .with_sound_speed(12.0)
+            .with_kernel_radius(2.1)
+            .with_pair_collision(NO_PAIR_COLLISION);
+        assert_eq!(overridden.sound_speed, Some(12.0));
+        assert_eq!(overridden.kernel_radius, 2.1);
+        assert_eq!(overridden.pair_collision, None);
+        // The other schemes do not depend on the fill.
+        for scheme in [
+            PressureScheme::Standard,
+            PressureScheme::Improved,
+            PressureScheme::Smooth,
+        ] {
+            assert_eq!(
+                SchemeOptions::of(scheme, 9.81, 0.093),
+                SchemeOptions::of(scheme, 1.0, 3.0)
+            );
+            assert_eq!(SchemeOptions::of(scheme, 9.81, 0.1).sound_speed, None);
+        }
     }
 
     #[test]

@@ -1,14 +1,5 @@
-//! The solver: one MPS sub-step and the sub-stepping that advances exactly to a requested time.
-//!
-//! A sub-step (Koshizuka & Oka 1996, with the options of [`SchemeOptions`]):
-//! 1. neighbour lists at the start positions, with a skin so they hold for the whole sub-step;
-//! 2. explicit prediction u* = u + dt (nu lap u + g), r* = r + dt u*; walls placed at t + dt from
-//!    the exact tank kinematics;
-//! 3. collision guard;
-//! 4. particle number density, free-surface detection, PPE assembly and PCG solve;
-//! 5. pressure-gradient correction of velocity and position; optional dynamic particle
-//!    collision of close pairs; optional particle shifting;
-//! 6. health checks (finite values, particles inside the tank, displacement within the skin).
+//! The solver: its state, the sub-step's limits and the sub-stepping that advances exactly to a
+//! requested time (one sub-step is [`super::step`]).
 //!
 //! Every failure is a [`SolverError`]; `advance_to` restores the state it started from.
 //!
@@ -18,21 +9,17 @@
 use super::error::SolverError;
 use super::kernel::LatticeConstants;
 use super::kinematics::{TankKinematics, TankMotion};
-use super::neighbours::{self, Pairs};
-use super::operators::{self, Operators};
-use super::pair_collision;
+use super::neighbours;
 use super::particles::{self, Particles};
-use super::pressure::bicgstab;
-use super::pressure::pcg::{self, Preconditioner};
+use super::pressure::pcg::Preconditioner;
 use super::pressure::reuse::FrozenMultigrid;
-use super::pressure::{self, NOT_UNKNOWN};
 use super::scene::{ParticleLayout, SceneConfig, SceneError};
-use super::scheme::{self, GradientModel, PressureScheme, Relaxation, SchemeOptions, SourceModel};
+use super::scheme::{self, Relaxation, SchemeOptions, SourceModel};
 use super::sensor::Sensor;
+use super::step::SubstepFailure;
 use super::{DIM, Vec2};
 use rayon::prelude::*;
 use std::sync::{Arc, Mutex};
-use std::time::Instant;
 
 /// Numerical settings, separate from the physical scene.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -54,7 +41,7 @@ pub struct SolverSettings {
 impl Default for SolverSettings {
     fn default() -> Self {
         Self {
-            scheme: SchemeOptions::of(PressureScheme::default()),
+            scheme: SchemeOptions::smooth(),
             courant: 0.2,
             max_dt: 5e-3,
             // The first sloshing period is sensitive to the PPE's residual: the six-burst
@@ -131,21 +118,6 @@ impl StepProfile {
     }
 }
 
-/// Times consecutive phases: each `lap` adds the time since the previous one to a field.
-struct PhaseClock(Instant);
-
-impl PhaseClock {
-    fn start() -> Self {
-        Self(Instant::now())
-    }
-
-    fn lap(&mut self, into: &mut f64) {
-        let now = Instant::now();
-        *into += (now - self.0).as_secs_f64();
-        self.0 = now;
-    }
-}
-
 /// A running simulation: scene, settings and the complete mutable state.
 #[derive(Clone, Debug)]
 pub struct Solver {
@@ -184,34 +156,6 @@ const SORT_INTERVAL: u64 = 20;
 /// default scene a 20 m jump of the tank within 20 ms (peak acceleration 3e4 g) still runs, in
 /// 2300 sub-steps; a 50 m one is refused.
 const MIN_DT_FRACTION: f64 = 1e-3;
-
-/// Result of a sub-step before it is committed.
-struct SubstepResult {
-    position: Vec<Vec2>,
-    velocity: Vec<Vec2>,
-    pressure: Vec<f64>,
-    density_number: Vec<f64>,
-    iterations: usize,
-    residual: f64,
-    courant: f64,
-    min_pair: f64,
-    surface: usize,
-    trapped: usize,
-    /// Fluid particles the wall guard put back inside the tank.
-    wall_contacts: usize,
-    /// Force of the fluid on the tank in this sub-step, inertial frame \[N\].
-    force: Vec2,
-    /// Its moment about the pivot [N m].
-    moment: f64,
-    ppe_multigrid: Option<FrozenMultigrid>,
-    profile: StepProfile,
-}
-
-enum SubstepFailure {
-    /// Moved beyond the neighbour-list skin: retry with a smaller dt.
-    TooFar(f64),
-    Fatal(SolverError),
-}
 
 impl Solver {
     /// Builds the scene at rest at t = 0 with hydrostatic initial pressure.
@@ -581,437 +525,13 @@ impl Solver {
     }
 
     /// Neighbour-list skin over l0: pairs may close in by this much within a sub-step.
-    fn skin(&self) -> f64 {
+    pub(super) fn skin(&self) -> f64 {
         (2.5 * self.settings.courant).max(0.5)
     }
 
     /// Radius of the neighbour lists (and side of the search cells): re plus the skin.
-    fn search_radius(&self) -> f64 {
+    pub(super) fn search_radius(&self) -> f64 {
         self.lattice.re + self.skin() * self.spacing()
-    }
-
-    fn substep(&self, dt: f64, motion: &dyn TankMotion) -> Result<SubstepResult, SubstepFailure> {
-        let (mut profile, mut clock) = (StepProfile::default(), PhaseClock::start());
-        let fatal = SubstepFailure::Fatal;
-        let sc = &self.scene;
-        let opts = &self.settings.scheme;
-        let l0 = self.spacing();
-        let p = &self.particles;
-        let (n_f, n_a, n) = (p.n_fluid, p.n_active(), p.len());
-        let t_next = self.time + dt;
-        let kin_next = motion.kinematics(t_next);
-        if !kin_next.is_finite() {
-            return Err(fatal(SolverError::InvalidMotion { time: t_next }));
-        }
-        let pivot = sc.pivot;
-        let skin = self.skin() * l0;
-        let list = neighbours::build(&p.position, n_a, self.search_radius());
-
-        clock.lap(&mut profile.search);
-
-        // 1. Explicit prediction of fluid velocity (viscosity + gravity) at the start positions.
-        let gravity = Vec2::new(0.0, -sc.gravity);
-        let nu = sc.viscosity;
-        let mut velocity: Vec<Vec2> = (0..n)
-            .into_par_iter()
-            .map(|i| {
-                if i < n_f {
-                    let visc = if nu > 0.0 {
-                        operators::laplacian_vector_from_list(
-                            &self.lattice,
-                            &list,
-                            &p.position,
-                            i,
-                            &p.velocity,
-                        ) * nu
-                    } else {
-                        Vec2::zeros()
-                    };
-                    p.velocity[i] + (visc + gravity) * dt
-                } else {
-                    kin_next.velocity_of(p.home(i), pivot)
-                }
-            })
-            .collect();
-        let mut position: Vec<Vec2> = (0..n)
-            .into_par_iter()
-            .map(|i| {
-                if i < n_f {
-                    p.position[i] + velocity[i] * dt
-                } else {
-                    kin_next.to_inertial(p.home(i), pivot)
-                }
-            })
-            .collect();
-
-        // 2. Collision guard on the predicted state (Jacobi style: deterministic).
-        let col_dist = scheme::collision::DISTANCE * l0;
-        let e = scheme::collision::RESTITUTION;
-        let guard: Vec<(Vec2, f64)> = (0..n_f)
-            .into_par_iter()
-            .map(|i| {
-                let (xi, ui) = (position[i], velocity[i]);
-                let mut du = Vec2::zeros();
-                let mut min_r = f64::INFINITY;
-                for &j in list.of(i) {
-                    let j = j as usize;
-                    let r_ij = position[j] - xi;
-                    let r = r_ij.norm();
-                    if j < n_f {
-                        min_r = min_r.min(r);
-                    }
-                    if r < col_dist && r > 0.0 {
-                        let nrm = r_ij / r;
-                        let approach = (ui - velocity[j]).dot(&nrm);
-                        if approach > 0.0 {
-                            let share = if j < n_f { 0.5 } else { 1.0 };
-                            du -= nrm * ((1.0 + e) * share * approach);
-                        }
-                    }
-                }
-                (du, min_r)
-            })
-            .collect();
-        let mut min_pair = f64::INFINITY;
-        for (i, (du, min_r)) in guard.iter().enumerate() {
-            velocity[i] += du;
-            position[i] += du * dt;
-            min_pair = min_pair.min(*min_r);
-        }
-
-        clock.lap(&mut profile.predict);
-
-        // 3. Number density, surface, source.
-        let pairs = Pairs::build(&position, &list, self.lattice.re);
-        let ops = Operators {
-            pairs: &pairs,
-            lattice: self.lattice,
-            n_pressure: n_a,
-        };
-        let n0 = self.lattice.n0;
-        let density_number: Vec<f64> = (0..n_a)
-            .into_par_iter()
-            .map(|i| ops.number_density(i))
-            .collect();
-        let surface: Vec<bool> = (0..n_a)
-            .into_par_iter()
-            .map(|i| ops.is_surface(i, density_number[i], l0))
-            .collect();
-        let n_surface = surface.iter().filter(|s| **s).count();
-        clock.lap(&mut profile.density);
-        let alpha = opts.effective_compressibility(sc.density);
-        let alpha_over_dt2 = alpha / (dt * dt);
-        let kappa_alpha = self.lattice.compression_response * alpha;
-        let compressed = opts.density_follows_compression;
-        let share = opts.relaxation().per_sub_step(dt);
-        let system = pressure::assemble(&ops, &surface, sc.density, alpha_over_dt2, opts.laplacian);
-        clock.lap(&mut profile.assembly);
-        let source = |i: usize| -> f64 {
-            // A compressible fluid under pressure p is denser by alpha p, which the lattice
-            // sum reads as kappa alpha p (`compression_response`): the density feedback
-            // corrects the departure from that, not from n0 (else it reads the compression of
-            // the deep fluid as an error and over-pressures it).
-            //
-            // A wall particle's neighbourhood is partly rigid wall, so its number density rises
-            // only by its fluid neighbours' share of kappa alpha p; read against the whole of it,
-            // the wall pressure under a soft liquid comes out low (2.7-3.4 % at c = 10 m/s and
-            // 2.6 l0). That correction belongs to `density_follows_compression`.
-            let compression = if compressed && i >= n_f && density_number[i] > 0.0 {
-                kappa_alpha * ops.fluid_number_density(i, n_f) / density_number[i]
-            } else {
-                kappa_alpha
-            };
-            let deviation = (density_number[i] - n0) / n0 - compression * p.pressure[i];
-            let feedback = share * deviation / (dt * dt);
-            match opts.source {
-                SourceModel::Density { .. } => feedback,
-                SourceModel::Mixed {
-                    corrected_divergence,
-                    ..
-                } => {
-                    let divergence = if corrected_divergence {
-                        ops.divergence_corrected(i, &velocity)
-                    } else {
-                        ops.divergence(i, &velocity)
-                    };
-                    -divergence / dt + feedback
-                }
-                SourceModel::HigherOrder {
-                    error_compensation, ..
-                } => {
-                    // The lattice sum reads a compression as kappa times its size
-                    // (`compression_response`): divided by kappa the rate is -div u on the
-                    // scale of the Laplacian it is balanced against.
-                    let rate =
-                        ops.number_density_rate(i, &velocity) / self.lattice.compression_response;
-                    let mut feedback = feedback;
-                    if error_compensation {
-                        feedback +=
-                            deviation.abs() * rate / dt + (rate * dt).abs() * deviation / (dt * dt);
-                    }
-                    rate / dt + feedback
-                }
-            }
-        };
-        // The compressible continuity equation's memory: (alpha / dt^2) p_old on the right.
-        let rhs: Vec<f64> = system
-            .particle_of
-            .par_iter()
-            .map(|&i| source(i as usize) + alpha_over_dt2 * p.pressure[i as usize])
-            .collect();
-        let mut x: Vec<f64> = system
-            .particle_of
-            .iter()
-            .map(|&i| p.pressure[i as usize])
-            .collect();
-        clock.lap(&mut profile.density);
-        let (tolerance, max_it) = (
-            self.settings.ppe_tolerance,
-            self.settings.ppe_max_iterations,
-        );
-        let multigrid = matches!(
-            self.settings.preconditioner,
-            Preconditioner::Multigrid | Preconditioner::Auto
-        );
-        let (solve, ppe_multigrid) = if !opts.laplacian.is_symmetric() {
-            // Not symmetric: no conjugate gradient, and no hierarchy kept for one.
-            let solve = bicgstab::solve(&system.matrix, &rhs, &mut x, tolerance, max_it);
-            (solve, None)
-        } else if multigrid {
-            let kept = self.ppe_multigrid.as_ref().filter(|m| !m.is_stale(n_a));
-            let (solve, mg) = FrozenMultigrid::solve_building_next(
-                kept, &system, &rhs, &mut x, tolerance, max_it,
-            );
-            (solve, Some(mg))
-        } else {
-            let kind = self.settings.preconditioner;
-            let solve = pcg::solve(&system.matrix, &rhs, &mut x, tolerance, max_it, kind);
-            (solve, None)
-        };
-        if !solve.converged {
-            return Err(fatal(SolverError::PressureNotConverged {
-                iterations: solve.iterations,
-                relative_residual: solve.relative_residual,
-                time: self.time,
-            }));
-        }
-        clock.lap(&mut profile.solve);
-        // Negative pressures are clamped to zero (the usual choice: no tension in the liquid).
-        let pressure: Vec<f64> = (0..n)
-            .map(|i| {
-                if i < n_a && system.unknown_of[i] != NOT_UNKNOWN {
-                    x[system.unknown_of[i] as usize].max(0.0)
-                } else {
-                    0.0
-                }
-            })
-            .collect();
-
-        // 4. Pressure-gradient correction.
-        let grad = |i: usize| match opts.gradient {
-            GradientModel::Koshizuka => ops.pressure_gradient(i, &pressure),
-            GradientModel::Symmetric => ops.pressure_gradient_symmetric(i, &pressure),
-            GradientModel::Corrected => ops.pressure_gradient_corrected(i, &pressure),
-            GradientModel::PairSum => ops.pressure_gradient_pair_sum(i, &pressure),
-            GradientModel::LeastSquares => ops.pressure_gradient_least_squares(i, &pressure),
-        };
-        // With `density_follows_compression` a particle compressed by e = alpha p is denser
-        // by (1 + e) and the kernel-sum gradient reads (1 + kappa e) times the true one.
-        let response = match opts.gradient {
-            GradientModel::Corrected | GradientModel::LeastSquares => 0.0,
-            _ => self.lattice.compression_response,
-        };
-        let correction: Vec<Vec2> = (0..n_f)
-            .into_par_iter()
-            .map(|i| {
-                let scale = if compressed {
-                    let e = alpha * pressure[i];
-                    1.0 / ((1.0 + e) * (1.0 + response * e))
-                } else {
-                    1.0
-                };
-                grad(i) * (-dt * scale / sc.density)
-            })
-            .collect();
-        // 5. Particle shifting (Lind et al. 2012 in MPS form, velocity-scaled after Skillen et al.
-        //    2013): interior particles move down the gradient of particle concentration;
-        //    particles at or next to the surface do not.
-        let shift: Vec<Vec2> = if opts.shifting > 0.0 {
-            (0..n_f)
-                .into_par_iter()
-                .map(|i| {
-                    if surface[i]
-                        || list
-                            .of(i)
-                            .iter()
-                            .any(|&j| (j as usize) < n_a && surface[j as usize])
-                    {
-                        return Vec2::zeros();
-                    }
-                    let mut g = Vec2::zeros();
-                    for (_, r_ij, r, w) in ops.pairs(i) {
-                        g += r_ij * (w / (r * r));
-                    }
-                    // Skillen et al. (2013): the diffusion coefficient scales with the distance
-                    // the particle travels in the step, so slow flows are hardly shifted; capped
-                    // so that a fast flow's shift stays within the neighbour-list skin.
-                    let u_rel = velocity[i] - kin_next.velocity_at_inertial(position[i], pivot);
-                    let coef = (opts.shifting * l0 * u_rel.norm() * dt)
-                        .min(scheme::SHIFTING_MAX_DIFFUSION * l0 * l0);
-                    let d = g * (-(DIM as f64) / n0 * coef);
-                    let cap = 0.1 * l0;
-                    if d.norm() > cap {
-                        d * (cap / d.norm())
-                    } else {
-                        d
-                    }
-                })
-                .collect()
-        } else {
-            Vec::new()
-        };
-        for i in 0..n_f {
-            velocity[i] += correction[i];
-            position[i] += correction[i] * dt;
-            if let Some(s) = shift.get(i) {
-                position[i] += s;
-            }
-        }
-        // Close pairs that still approach after the correction share their approach
-        // (Jandaghian et al. 2021; every pair read from the same state: deterministic).
-        if let Some(options) = opts.pair_collision {
-            let dv =
-                pair_collision::velocity_changes(options, l0, &list, &position, &velocity, n_f);
-            for i in 0..n_f {
-                velocity[i] += dv[i];
-                position[i] += dv[i] * dt;
-            }
-        }
-        // A shifted particle carries the velocity of the place it moved to, not of the place it
-        // left: u += (dr . grad) u, to first order (Lind et al. 2012, who correct every
-        // hydrodynamic variable after the shift; MPS gradient model). Measured on the six-burst
-        // sloshing ensemble at l0 = 0.01 m: period -2.8 % -> -2.1 %, calm-tank pressure and
-        // dam-break front a little better, pressure noise the same.
-        if !shift.is_empty() {
-            let du: Vec<Vec2> = (0..n_f)
-                .into_par_iter()
-                .map(|i| {
-                    let d = shift[i];
-                    if d == Vec2::zeros() {
-                        return d;
-                    }
-                    let mut acc = Vec2::zeros();
-                    for (j, r_ij, r, w) in ops.pairs(i) {
-                        acc += (velocity[j] - velocity[i]) * (w / (r * r) * r_ij.dot(&d));
-                    }
-                    acc * (DIM as f64 / n0)
-                })
-                .collect();
-            for i in 0..n_f {
-                velocity[i] += du[i];
-            }
-        }
-
-        // 6. One pass over the fluid: how far each particle moved relative to the tank, the wall
-        //    guard, and the health checks.
-        //    Wall guard: at an impact the pressure may not stop a particle within one sub-step.
-        //    One that crossed a wall surface in an allowed move is put back on it and its velocity
-        //    into the wall (relative to the tank) reflected with the collision guard's
-        //    restitution. It is the tank pushing the fluid, so the force below includes it; the
-        //    count is reported.
-        let (kin_now, skin_move, l_half) = (self.kinematics, 0.5 * skin, 0.5 * l0);
-        let walls = (Vec2::new(sc.tank_length, sc.tank_height), skin_move);
-        let checks: Vec<(f64, bool, f64, Option<SolverError>)> = position[..n_f]
-            .par_iter_mut()
-            .zip(velocity[..n_f].par_iter_mut())
-            .enumerate()
-            .map(|(i, (x, u))| {
-                let moved =
-                    (kin_next.to_tank(*x, pivot) - kin_now.to_tank(p.position[i], pivot)).norm();
-                let contact = keep_inside(&kin_next, pivot, walls, e, x, u);
-                let non_finite = |quantity| {
-                    Some(SolverError::NonFinite {
-                        quantity,
-                        particle: p.id[i] as usize,
-                        time: t_next,
-                    })
-                };
-                if !(x.x.is_finite() && x.y.is_finite()) {
-                    return (moved, contact, 0.0, non_finite("position"));
-                }
-                if !(u.x.is_finite() && u.y.is_finite()) {
-                    return (moved, contact, 0.0, non_finite("velocity"));
-                }
-                if !pressure[i].is_finite() {
-                    return (moved, contact, 0.0, non_finite("pressure"));
-                }
-                let q_new = kin_next.to_tank(*x, pivot);
-                let outside = q_new.x < -l_half
-                    || q_new.x > sc.tank_length + l_half
-                    || q_new.y < -l_half
-                    || q_new.y > sc.tank_height + l_half;
-                let err = outside.then(|| SolverError::ParticleEscaped {
-                    particle: p.id[i] as usize,
-                    tank_x: q_new.x,
-                    tank_z: q_new.y,
-                    time: t_next,
-                });
-                let u_rel = (*u - kin_next.velocity_at_inertial(*x, pivot)).norm();
-                (moved, contact, u_rel * dt / l0, err)
-            })
-            .collect();
-        // A sub-step that moved a particle further than the neighbour-list skin allows is retried
-        // shorter before anything else is judged: a shorter step may avoid what went wrong.
-        // (Non-finite moves are reported below as such.)
-        let max_move = checks
-            .iter()
-            .map(|c| c.0)
-            .filter(|m| m.is_finite())
-            .fold(0.0, f64::max);
-        if max_move > skin_move {
-            return Err(SubstepFailure::TooFar(max_move / l0));
-        }
-        let (mut courant, mut wall_contacts): (f64, usize) = (0.0, 0);
-        for (_, contact, c, err) in checks {
-            if let Some(e) = err {
-                return Err(fatal(e));
-            }
-            wall_contacts += usize::from(contact);
-            courant = courant.max(c);
-        }
-
-        // 7. Force and moment on the tank from the fluid's momentum balance: the tank and gravity
-        //    are the only external forces on the fluid, so F_tank = -sum m (du/dt - g). Exact in
-        //    the mean whatever the pressure noise (Newton's third law), unlike a pressure integral.
-        let mass = self.particle_mass();
-        let origin = Vec2::new(kin_next.pose.x, kin_next.pose.z) + pivot;
-        let (f, m) = (0..n_f)
-            .map(|i| {
-                let fi = ((velocity[i] - p.velocity[i]) / dt - gravity) * mass;
-                let arm = position[i] - origin;
-                (fi, arm.x * fi.y - arm.y * fi.x)
-            })
-            .fold((Vec2::zeros(), 0.0), |(fa, ma), (fi, mi)| {
-                (fa + fi, ma + mi)
-            });
-        clock.lap(&mut profile.correction);
-        Ok(SubstepResult {
-            position,
-            velocity,
-            pressure,
-            density_number,
-            iterations: solve.iterations,
-            residual: solve.relative_residual,
-            courant,
-            min_pair: if min_pair.is_finite() { min_pair } else { l0 },
-            surface: n_surface,
-            trapped: system.trapped,
-            wall_contacts,
-            force: -f,
-            moment: -m,
-            ppe_multigrid,
-            profile,
-        })
     }
 
     /// Current gauge pressure of each sensor at the wall surface \[Pa\] (see [`Sensor`]).
@@ -1030,38 +550,6 @@ impl Solver {
             })
             .collect()
     }
-}
-
-/// Puts a fluid particle that lies beyond a wall surface of the tank (`bounds` = length,
-/// height in the tank frame), by no more than `band`, back onto it and reflects its velocity
-/// into that wall, relative to the wall, with restitution `e`. Returns whether it did. One
-/// further out has gone through the wall layer: that is left for the escape check to report,
-/// not hidden.
-fn keep_inside(
-    kin: &TankKinematics,
-    pivot: Vec2,
-    (bounds, band): (Vec2, f64),
-    e: f64,
-    x: &mut Vec2,
-    u: &mut Vec2,
-) -> bool {
-    let q = kin.to_tank(*x, pivot);
-    let inside = q.sup(&Vec2::zeros()).inf(&bounds);
-    if inside == q || (inside - q).amax() > band {
-        return false;
-    }
-    let wall = kin.velocity_of(inside, pivot);
-    let mut rel = kin.rotate_to_tank(*u - wall);
-    for axis in 0..2 {
-        if q[axis] < 0.0 {
-            rel[axis] = rel[axis].max(-e * rel[axis]);
-        } else if q[axis] > bounds[axis] {
-            rel[axis] = rel[axis].min(-e * rel[axis]);
-        }
-    }
-    *x = kin.to_inertial(inside, pivot);
-    *u = wall + kin.rotate_to_inertial(rel);
-    true
 }
 
 fn validate_settings(s: &SolverSettings) -> Result<(), SceneError> {
@@ -1208,49 +696,5 @@ mod tests {
         assert_eq!(ids_before, kept_ids(&s));
         // And the run goes on.
         s.advance_to(0.6, &sway).unwrap();
-    }
-
-    #[test]
-    fn the_wall_guard_puts_a_particle_back_on_the_wall_it_crossed() {
-        // A tank rolled by 0.3 rad, moving and spinning, 1 m x 0.5 m, pivot at its bottom centre.
-        let kin = TankKinematics {
-            pose: TankPose::new(0.2, -0.1, 0.3),
-            velocity: TankPose::new(0.5, 0.2, 0.4),
-            acceleration: TankPose::ZERO,
-        };
-        let (pivot, e) = (Vec2::new(0.5, 0.0), 0.2);
-        let walls = (Vec2::new(1.0, 0.5), 0.01);
-        // Tank-frame velocity relative to the wall (at the point the particle is put back on):
-        // into the right wall and the roof.
-        let rel_in = Vec2::new(2.0, 0.7);
-        let q_out = Vec2::new(1.004, 0.502);
-        let mut x = kin.to_inertial(q_out, pivot);
-        let mut u = kin.velocity_of(Vec2::new(1.0, 0.5), pivot) + kin.rotate_to_inertial(rel_in);
-        assert!(keep_inside(&kin, pivot, walls, e, &mut x, &mut u));
-        let q = kin.to_tank(x, pivot);
-        assert!((q - Vec2::new(1.0, 0.5)).norm() < 1e-12, "{q:?}");
-        let rel = kin.rotate_to_tank(u - kin.velocity_of(q, pivot));
-        assert!(
-            (rel - Vec2::new(-e * 2.0, -e * 0.7)).norm() < 1e-12,
-            "{rel:?}"
-        );
-        // Crossed the left wall but already moving away from it: placed back, velocity kept.
-        let q_out = Vec2::new(-0.003, 0.2);
-        let rel_away = Vec2::new(0.3, -0.1);
-        let mut x = kin.to_inertial(q_out, pivot);
-        let mut u = kin.velocity_of(Vec2::new(0.0, 0.2), pivot) + kin.rotate_to_inertial(rel_away);
-        assert!(keep_inside(&kin, pivot, walls, e, &mut x, &mut u));
-        let q = kin.to_tank(x, pivot);
-        assert!((q - Vec2::new(0.0, 0.2)).norm() < 1e-12, "{q:?}");
-        let rel = kin.rotate_to_tank(u - kin.velocity_of(q, pivot));
-        assert!((rel - rel_away).norm() < 1e-12, "{rel:?}");
-        // Left alone, bit for bit: a particle through the wall layer (further than the band; the
-        // escape check reports it, the guard does not hide it) and one inside.
-        for q in [Vec2::new(1.02, 0.2), Vec2::new(0.3, 0.1)] {
-            let (x0, u0) = (kin.to_inertial(q, pivot), Vec2::new(1.0, -2.0));
-            let (mut x, mut u) = (x0, u0);
-            assert!(!keep_inside(&kin, pivot, walls, e, &mut x, &mut u));
-            assert_eq!((x, u), (x0, u0));
-        }
     }
 }

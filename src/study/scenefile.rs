@@ -3,7 +3,8 @@
 use super::motion::{HarmonicMotion, TableMotion};
 use crate::mps::kinematics::TankMotion;
 use crate::mps::scene::default_probes;
-use crate::mps::{PressureScheme, SceneConfig, SchemeOptions, SolverSettings, Vec2};
+use crate::mps::scheme::SchemeChoice;
+use crate::mps::{PressureScheme, SceneConfig, SolverSettings, Vec2};
 use serde::Deserialize;
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -235,11 +236,14 @@ impl Study {
             ))
         })?;
         let settings = SolverSettings {
-            scheme: SchemeOptions::of(scheme)
-                .with_sound_speed(f.solver.sound_speed)
-                .with_pair_collision(f.solver.pair_collision)
-                .with_kernel_radius(f.solver.kernel_radius)
-                .with_density_feedback_time(f.solver.density_feedback_time),
+            scheme: SchemeChoice {
+                scheme,
+                kernel_radius: f.solver.kernel_radius,
+                pair_collision: f.solver.pair_collision,
+                sound_speed: f.solver.sound_speed,
+                density_feedback_time: f.solver.density_feedback_time,
+            }
+            .options(scene.gravity, scene.fluid_depth),
             courant: f.solver.courant,
             ..Default::default()
         };
@@ -293,6 +297,7 @@ impl Study {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::mps::SchemeOptions;
 
     const SCENE: &str = r#"
         [tank]
@@ -380,7 +385,8 @@ mod tests {
                 &format!("spacing = 0.02\n        scheme = \"{}\"", scheme.name()),
             );
             let s = Study::parse(&text, Path::new(".")).unwrap();
-            assert_eq!(s.settings.scheme, SchemeOptions::of(scheme));
+            let (g, h) = (s.scene.gravity, s.scene.fluid_depth);
+            assert_eq!(s.settings.scheme, SchemeOptions::of(scheme, g, h));
         }
     }
 }

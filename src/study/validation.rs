@@ -5,332 +5,94 @@ use super::martin_moyce;
 use super::signal::{fit_damped_period, mean};
 use super::spheric10;
 use crate::mps::kinematics::{AtRest, Harmonic};
-use crate::mps::scheme::{
-    GradientModel, LaplacianModel, PairCollision, Relaxation, SMOOTH_FEEDBACK_TIME, SourceModel,
-};
-use crate::mps::{
-    SceneConfig, SchemeOptions, Solver, SolverSettings, TankKinematics, TankMotion, TankPose, Vec2,
-};
+use crate::mps::scheme::{NO_PAIR_COLLISION, PressureScheme, SchemeChoice};
+use crate::mps::{SceneConfig, Solver, SolverSettings, TankKinematics, TankMotion, TankPose, Vec2};
 use std::f64::consts::PI;
 use std::time::Instant;
 
-/// A named scheme: the three shipped ones, each improvement switched on alone, the combinations
-/// measured on impact pressures (docs/validation.md), the improved scheme at a larger Courant
-/// number (fewer, longer sub-steps) and the impact setting at a smaller one.
-#[derive(Clone, Debug)]
+/// A scheme as the runner takes it, named `SCHEME(+MODIFIER)*`: one of the shipped schemes
+/// (`standard`, `improved`, `smooth`, `impact`) and the FMU's overrides of its settings
+/// ([`MODIFIERS`]), for example `improved+radius-2.6+pair-collision` or `impact+courant-0.1`.
+#[derive(Clone, Debug, PartialEq)]
 pub struct Variant {
-    pub name: &'static str,
-    pub options: SchemeOptions,
+    pub name: String,
+    pub choice: SchemeChoice,
     pub courant: f64,
 }
 
-pub fn variants() -> Vec<Variant> {
-    let standard = SchemeOptions::standard();
-    let improved = SchemeOptions::improved();
-    let courant = SolverSettings::default().courant;
-    let v = |name, options| Variant {
-        name,
-        options,
-        courant,
-    };
-    vec![
-        v("standard", standard),
-        v(
-            "standard+mixed-source",
-            SchemeOptions {
-                source: improved.source,
-                ..standard
-            },
-        ),
-        v(
-            "standard+shifting",
-            SchemeOptions {
-                shifting: improved.shifting,
-                ..standard
-            },
-        ),
-        v(
-            "standard+symmetric-gradient",
-            SchemeOptions {
-                gradient: GradientModel::Symmetric,
-                ..standard
-            },
-        ),
-        v("improved", improved),
-        v("smooth", SchemeOptions::smooth()),
-        v(
-            "improved+symmetric-gradient",
-            SchemeOptions {
-                gradient: GradientModel::Symmetric,
-                ..improved
-            },
-        ),
-        v(
-            "improved+corrected-gradient",
-            SchemeOptions {
-                gradient: GradientModel::Corrected,
-                ..improved
-            },
-        ),
-        v(
-            "improved+pair-sum-gradient",
-            SchemeOptions {
-                gradient: GradientModel::PairSum,
-                ..improved
-            },
-        ),
-        v(
-            "improved+pair-collision",
-            SchemeOptions {
-                pair_collision: Some(PairCollision { onset: 1.0 }),
-                ..improved
-            },
-        ),
-        v(
-            "improved+radius-3.1",
-            SchemeOptions {
-                kernel_radius: 3.1,
-                ..improved
-            },
-        ),
-        v(
-            "improved+radius-3.1+pair-collision",
-            SchemeOptions {
-                kernel_radius: 3.1,
-                pair_collision: Some(PairCollision { onset: 1.0 }),
-                ..improved
-            },
-        ),
-        v(
-            "improved+radius-3.1+pair-collision+sound-speed-10",
-            SchemeOptions {
-                kernel_radius: 3.1,
-                pair_collision: Some(PairCollision { onset: 1.0 }),
-                sound_speed: Some(10.0),
-                ..improved
-            },
-        ),
-        v(
-            "improved+radius-2.6+pair-collision",
-            SchemeOptions {
-                kernel_radius: 2.6,
-                pair_collision: Some(PairCollision { onset: 1.0 }),
-                ..improved
-            },
-        ),
-        v(
-            "improved+radius-2.9+pair-collision",
-            SchemeOptions {
-                kernel_radius: 2.9,
-                pair_collision: Some(PairCollision { onset: 1.0 }),
-                ..improved
-            },
-        ),
-        v(
-            "improved+radius-2.6+pair-collision+sound-speed-10",
-            SchemeOptions {
-                kernel_radius: 2.6,
-                pair_collision: Some(PairCollision { onset: 1.0 }),
-                sound_speed: Some(10.0),
-                ..improved
-            },
-        ),
-        // The impact setting at SPHERIC 10's 8 m/s, and at 7, 7.5 and 10 m/s.
-        v(
-            "improved+radius-2.4+pair-collision+sound-speed-8",
-            SchemeOptions::impact(8.0),
-        ),
-        v(
-            "improved+radius-2.4+pair-collision+sound-speed-7",
-            SchemeOptions::impact(7.0),
-        ),
-        v(
-            "improved+radius-2.4+pair-collision+sound-speed-7.5",
-            SchemeOptions::impact(7.5),
-        ),
-        v(
-            "improved+radius-2.4+pair-collision+sound-speed-10",
-            SchemeOptions::impact(10.0),
-        ),
-        // The impact setting with twice its density feedback per sub-step (0.1 instead of
-        // the improved scheme's 0.05): the feedback's time dt / share halves, as at half the
-        // Courant number, without halving the sub-step.
-        v(
-            "improved+radius-2.4+pair-collision+sound-speed-8+feedback-0.1",
-            SchemeOptions::impact(8.0).with_relaxation(Relaxation::PerSubStep(0.1)),
-        ),
-        // The impact setting with the least-squares gradient and Laplacian of LSMPS.
-        v(
-            "improved+radius-2.4+pair-collision+sound-speed-8+lsmps",
-            SchemeOptions {
-                laplacian: LaplacianModel::LeastSquares,
-                gradient: GradientModel::LeastSquares,
-                ..SchemeOptions::impact(8.0)
-            },
-        ),
-        // The impact setting with the least-squares Laplacian of LSMPS in the pressure equation.
-        v(
-            "improved+radius-2.4+pair-collision+sound-speed-8+lsmps-laplacian",
-            SchemeOptions {
-                laplacian: LaplacianModel::LeastSquares,
-                ..SchemeOptions::impact(8.0)
-            },
-        ),
-        // ... with the fit only where all its coefficients are positive.
-        v(
-            "improved+radius-2.4+pair-collision+sound-speed-8+lsmps-positive-laplacian",
-            SchemeOptions {
-                laplacian: LaplacianModel::PositiveLeastSquares,
-                ..SchemeOptions::impact(8.0)
-            },
-        ),
-        // The impact setting at half the default Courant number: whether SPHERIC 10's impact
-        // statistics depend on the sub-step (every limit of the sub-step scales with it).
-        Variant {
-            name: "improved+radius-2.4+pair-collision+sound-speed-8+courant-0.1",
-            options: SchemeOptions::impact(8.0),
-            courant: 0.1,
-        },
-        v(
-            "improved+pair-collision-0.9",
-            SchemeOptions {
-                pair_collision: Some(PairCollision { onset: 0.9 }),
-                ..improved
-            },
-        ),
-        v(
-            "improved+pair-collision+sound-speed-10",
-            SchemeOptions {
-                pair_collision: Some(PairCollision { onset: 1.0 }),
-                sound_speed: Some(10.0),
-                ..improved
-            },
-        ),
-        v(
-            "improved+pair-collision+sound-speed-10+compressed-density",
-            SchemeOptions {
-                pair_collision: Some(PairCollision { onset: 1.0 }),
-                sound_speed: Some(10.0),
-                density_follows_compression: true,
-                ..improved
-            },
-        ),
-        v(
-            "improved+pair-collision+sound-speed-10+feedback-time",
-            SchemeOptions {
-                pair_collision: Some(PairCollision { onset: 1.0 }),
-                sound_speed: Some(10.0),
-                ..improved.with_density_feedback_time(SMOOTH_FEEDBACK_TIME)
-            },
-        ),
-        v(
-            "improved+pair-collision+sound-speed-20",
-            SchemeOptions {
-                pair_collision: Some(PairCollision { onset: 1.0 }),
-                sound_speed: Some(20.0),
-                ..improved
-            },
-        ),
-        v(
-            "improved+pair-collision+sound-speed-40",
-            SchemeOptions {
-                pair_collision: Some(PairCollision { onset: 1.0 }),
-                sound_speed: Some(40.0),
-                ..improved
-            },
-        ),
-        v(
-            "improved+pair-collision+symmetric-gradient",
-            SchemeOptions {
-                pair_collision: Some(PairCollision { onset: 1.0 }),
-                gradient: GradientModel::Symmetric,
-                ..improved
-            },
-        ),
-        v(
-            "improved+higher-order-laplacian",
-            SchemeOptions {
-                laplacian: LaplacianModel::HigherOrder,
-                ..improved
-            },
-        ),
-        v(
-            "improved+lsmps-laplacian",
-            SchemeOptions {
-                laplacian: LaplacianModel::LeastSquares,
-                ..improved
-            },
-        ),
-        v(
-            "improved+higher-order-laplacian+pair-collision+sound-speed-20",
-            SchemeOptions {
-                laplacian: LaplacianModel::HigherOrder,
-                pair_collision: Some(PairCollision { onset: 1.0 }),
-                sound_speed: Some(20.0),
-                ..improved
-            },
-        ),
-        v(
-            "improved+corrected-divergence",
-            SchemeOptions {
-                source: SourceModel::Mixed {
-                    relaxation: Relaxation::PerSubStep(0.05),
-                    corrected_divergence: true,
-                },
-                ..improved
-            },
-        ),
-        v(
-            "improved+higher-order-source",
-            SchemeOptions {
-                source: SourceModel::HigherOrder {
-                    relaxation: Relaxation::PerSubStep(0.05),
-                    error_compensation: false,
-                },
-                ..improved
-            },
-        ),
-        v(
-            "improved+error-compensating-source",
-            SchemeOptions {
-                source: SourceModel::HigherOrder {
-                    relaxation: Relaxation::PerSubStep(0.05),
-                    error_compensation: true,
-                },
-                ..improved
-            },
-        ),
-        v(
-            "improved+sound-speed-10",
-            SchemeOptions {
-                sound_speed: Some(10.0),
-                ..improved
-            },
-        ),
-        v(
-            "improved+sound-speed-20",
-            SchemeOptions {
-                sound_speed: Some(20.0),
-                ..improved
-            },
-        ),
-        v(
-            "improved+sound-speed-40",
-            SchemeOptions {
-                sound_speed: Some(40.0),
-                ..improved
-            },
-        ),
-        Variant {
-            name: "improved-courant-0.5",
-            options: improved,
-            courant: 0.5,
-        },
-    ]
-}
+/// The modifiers a variant's name may carry, each with what it sets (the FMU parameter of the
+/// same name).
+pub const MODIFIERS: [(&str, &str); 6] = [
+    ("radius-R", "solver.kernel_radius = R spacings"),
+    (
+        "pair-collision",
+        "solver.pair_collision = 1 (the published onset)",
+    ),
+    ("pair-collision-X", "solver.pair_collision = X spacings"),
+    ("no-pair-collision", "solver.pair_collision = -1 (none)"),
+    ("sound-speed-C", "solver.sound_speed = C m/s"),
+    ("feedback-time-T", "solver.density_feedback_time = T s"),
+];
 
-pub fn variant(name: &str) -> Option<Variant> {
-    variants().into_iter().find(|v| v.name == name)
+/// The Courant-number modifier `courant-C` (`solver.courant`), listed with [`MODIFIERS`].
+pub const COURANT_MODIFIER: (&str, &str) = ("courant-C", "solver.courant = C");
+
+impl Variant {
+    /// Reads a variant's name; the error says which part is not understood.
+    pub fn parse(name: &str) -> Result<Self, String> {
+        let mut parts = name.split('+');
+        let base = parts.next().unwrap_or_default();
+        let scheme = PressureScheme::from_name(base).ok_or_else(|| {
+            format!(
+                "variant {name}: the scheme must be one of {}, got \"{base}\"",
+                PressureScheme::name_list()
+            )
+        })?;
+        let mut variant = Variant {
+            name: name.to_string(),
+            choice: SchemeChoice::of(scheme),
+            courant: SolverSettings::default().courant,
+        };
+        for part in parts {
+            let number = |prefix: &str| -> Option<f64> {
+                part.strip_prefix(prefix)?
+                    .parse::<f64>()
+                    .ok()
+                    .filter(|v| v.is_finite() && *v > 0.0)
+            };
+            let c = &mut variant.choice;
+            if part == "pair-collision" {
+                c.pair_collision = 1.0;
+            } else if part == "no-pair-collision" {
+                c.pair_collision = NO_PAIR_COLLISION;
+            } else if let Some(r) = number("radius-") {
+                c.kernel_radius = r;
+            } else if let Some(x) = number("pair-collision-") {
+                c.pair_collision = x;
+            } else if let Some(v) = number("sound-speed-") {
+                c.sound_speed = v;
+            } else if let Some(t) = number("feedback-time-") {
+                c.density_feedback_time = t;
+            } else if let Some(v) = number("courant-") {
+                variant.courant = v;
+            } else {
+                return Err(format!(
+                    "variant {name}: \"{part}\" is no modifier (see --list)"
+                ));
+            }
+        }
+        Ok(variant)
+    }
+
+    /// The solver settings of this variant in `scene` (the impact scheme's sound speed
+    /// follows its fill).
+    pub fn settings(&self, scene: &SceneConfig) -> SolverSettings {
+        SolverSettings {
+            scheme: self.choice.options(scene.gravity, scene.fluid_depth),
+            courant: self.courant,
+            ..Default::default()
+        }
+    }
 }
 
 /// The five accuracy measures of the chart.
@@ -426,24 +188,20 @@ fn sloshing_omega(scene: &SceneConfig) -> f64 {
 
 /// Runs `case` with `variant` at spacing `l0`. Errors (a solver failure) are returned as text.
 pub fn run(case: Case, variant: &Variant, l0: f64) -> Result<CaseResult, String> {
-    let settings = SolverSettings {
-        scheme: variant.options,
-        courant: variant.courant,
-        ..Default::default()
-    };
     match case {
-        Case::Hydrostatic => hydrostatic(settings, l0),
-        Case::SloshingPeriod => sloshing_period(settings, l0),
-        Case::DamBreakFront => dam_break_front(settings, l0),
-        Case::PressureNoise => pressure_noise(settings, l0),
-        Case::ImpactPeak => impact_peak(settings, l0),
+        Case::Hydrostatic => hydrostatic(variant, l0),
+        Case::SloshingPeriod => sloshing_period(variant, l0),
+        Case::DamBreakFront => dam_break_front(variant, l0),
+        Case::PressureNoise => pressure_noise(variant, l0),
+        Case::ImpactPeak => impact_peak(variant, l0),
     }
 }
 
 /// The chart's impact measure (see [`Case::ImpactPeak`]). The members run side by side, one
 /// thread each; the wall time is the ensemble's, over the members' simulated time together,
 /// so that it compares with the other cases' runs on all cores.
-fn impact_peak(settings: SolverSettings, l0: f64) -> Result<CaseResult, String> {
+fn impact_peak(variant: &Variant, l0: f64) -> Result<CaseResult, String> {
+    let settings = variant.settings(&spheric10::scene(l0));
     let parallel = std::thread::available_parallelism().map_or(1, |n| n.get());
     let start = Instant::now();
     let members =
@@ -490,7 +248,8 @@ fn timed_run(
     Ok(start.elapsed().as_secs_f64())
 }
 
-fn solver_for(scene: SceneConfig, settings: SolverSettings) -> Result<Solver, String> {
+fn solver_for(scene: SceneConfig, variant: &Variant) -> Result<Solver, String> {
+    let settings = variant.settings(&scene);
     Solver::new(scene, settings).map_err(|e| e.to_string())
 }
 
@@ -511,14 +270,14 @@ fn result(
     }
 }
 
-fn hydrostatic(settings: SolverSettings, l0: f64) -> Result<CaseResult, String> {
+fn hydrostatic(variant: &Variant, l0: f64) -> Result<CaseResult, String> {
     let (h, sensors) = (0.4, [0.05, 0.1, 0.2]);
     let scene = SceneConfig {
         sensors: sensors.iter().map(|&z| Vec2::new(0.0, z)).collect(),
         ..tank(1.0, h, l0)
     };
     let rho_g = scene.density * scene.gravity;
-    let mut solver = solver_for(scene, settings)?;
+    let mut solver = solver_for(scene, variant)?;
     let mut history = vec![Vec::new(); sensors.len()];
     let wall = timed_run(&mut solver, &AtRest, 0.01, 2.0, |t, s| {
         if t > 1.5 + 1e-9 {
@@ -644,7 +403,7 @@ pub fn sloshing_periods_in(
             omega: 2.0 * PI / exact,
             duration: burst,
         };
-        let mut solver = solver_for(scene.clone(), settings)?;
+        let mut solver = Solver::new(scene.clone(), settings).map_err(|e| e.to_string())?;
         let (mut ts, mut x_cm) = (Vec::new(), Vec::new());
         let wall = timed_run(&mut solver, &motion, 0.01, end, |t, s| {
             if t > burst {
@@ -664,8 +423,8 @@ pub fn sloshing_periods_in(
     Ok(out)
 }
 
-fn sloshing_period(settings: SolverSettings, l0: f64) -> Result<CaseResult, String> {
-    let r = sloshing_periods(settings, l0)?;
+fn sloshing_period(variant: &Variant, l0: f64) -> Result<CaseResult, String> {
+    let r = sloshing_periods(variant.settings(&tank(0.5, 0.25, l0)), l0)?;
     let periods: Vec<String> = r.periods.iter().map(|p| format!("{p:.4}")).collect();
     Ok(CaseResult {
         error: r.mean_error().abs(),
@@ -682,13 +441,13 @@ fn sloshing_period(settings: SolverSettings, l0: f64) -> Result<CaseResult, Stri
     })
 }
 
-fn dam_break_front(settings: SolverSettings, l0: f64) -> Result<CaseResult, String> {
+fn dam_break_front(variant: &Variant, l0: f64) -> Result<CaseResult, String> {
     let a = 0.2;
     let scene = martin_moyce::scene(a, l0);
     let g = scene.gravity;
     let end = martin_moyce::front_duration(a, g);
     let experiment = martin_moyce::experiment_front();
-    let mut solver = solver_for(scene, settings)?;
+    let mut solver = solver_for(scene, variant)?;
     let mut front = Vec::new();
     let wall = timed_run(&mut solver, &AtRest, 0.004, end, |t, s| {
         let (f, _) = martin_moyce::front_and_height(&s.fluid_positions_tank_frame(), t, a, l0, g);
@@ -726,14 +485,14 @@ pub const NOISE_FROM: f64 = 2.0;
 pub const NOISE_END: f64 = 6.0;
 pub const NOISE_SAMPLE: f64 = 0.005;
 
-fn pressure_noise(settings: SolverSettings, l0: f64) -> Result<CaseResult, String> {
+fn pressure_noise(variant: &Variant, l0: f64) -> Result<CaseResult, String> {
     let (scene, motion) = noise_scene(l0);
     // A probe in the fluid at the tank's centre, near the bottom: the sloshing hardly moves the
     // pressure there (a node of the first mode), so what it reads beyond the smooth part says
     // whether the noise is the sensor's own or the whole pressure field's.
     let (centre, (rho, g)) = (Vec2::new(0.5, 0.04), (scene.density, scene.gravity));
     let (dt, end, from) = (NOISE_SAMPLE, NOISE_END, NOISE_FROM);
-    let mut solver = solver_for(scene, settings)?;
+    let mut solver = solver_for(scene, variant)?;
     let (mut p, mut centre_p) = (Vec::new(), Vec::new());
     let wall = timed_run(&mut solver, &motion, dt, end, |t, s| {
         if t > from - 0.06 {

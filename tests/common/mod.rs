@@ -4,15 +4,17 @@
 use mps_tank::mps::{PressureScheme, SceneConfig, SchemeOptions, Solver, SolverSettings, Vec2};
 use mps_tank::study::validation;
 
-pub fn settings(scheme: PressureScheme) -> SolverSettings {
+/// The settings of `scheme` in `scene` (the impact scheme's sound speed follows its fill).
+pub fn settings(scheme: PressureScheme, scene: &SceneConfig) -> SolverSettings {
     SolverSettings {
-        scheme: SchemeOptions::of(scheme),
+        scheme: SchemeOptions::of(scheme, scene.gravity, scene.fluid_depth),
         ..Default::default()
     }
 }
 
 pub fn solver(scene: SceneConfig, scheme: PressureScheme) -> Solver {
-    Solver::new(scene, settings(scheme)).expect("valid scene")
+    let settings = settings(scheme, &scene);
+    Solver::new(scene, settings).expect("valid scene")
 }
 
 /// A closed tank of length l filled to depth h (height 2h, breadth 1 m, pivot at the bottom

@@ -3,20 +3,16 @@
 //!
 //! Row i (a pressure-carrying particle that is not on the free surface):
 //!   sum_j (a w_ij / rho) (p_i - p_j) + (alpha / dt^2) p_i = s_i,   a = 2D / (n0 lambda),
-//! where w_ij is the kernel weight (or the higher-order Laplacian's weight, with its own a: see
-//! [`LaplacianModel`]), and Dirichlet p = 0 at surface particles (their columns drop out).
-//! Symmetric positive definite, except with the least-squares Laplacian (each row its own
-//! particle's fit), which [`bicgstab`] solves.
+//! where w_ij is the kernel weight, and Dirichlet p = 0 at surface particles (their columns drop
+//! out). Symmetric positive definite.
 
 pub mod amg;
-pub mod bicgstab;
 pub mod csr;
 pub mod pcg;
 pub mod reuse;
 pub mod team;
 
 use super::operators::Operators;
-use super::scheme::LaplacianModel;
 use rayon::prelude::*;
 use sprs::CsMat;
 
@@ -47,7 +43,6 @@ pub fn assemble(
     surface: &[bool],
     density: f64,
     alpha_over_dt2: f64,
-    laplacian: LaplacianModel,
 ) -> PressureSystem {
     let n_p = ops.n_pressure;
     let mut unknown_of = vec![NOT_UNKNOWN; n_p];
@@ -77,7 +72,7 @@ pub fn assemble(
                 let mut diag = alpha_over_dt2;
                 let mut touches_surface = false;
                 row.clear();
-                ops.pressure_laplacian_row(i, laplacian, &mut coefficients);
+                ops.pressure_laplacian_row(i, &mut coefficients);
                 for &(j, c) in &coefficients {
                     let c = c / density;
                     diag += c;

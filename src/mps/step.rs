@@ -1,0 +1,692 @@
+//! One MPS sub-step (Koshizuka & Oka 1996, with the options of [`SchemeOptions`]), phase by
+//! phase:
+//! 1. neighbour lists at the start positions, with a skin so they hold for the whole sub-step;
+//! 2. explicit prediction u* = u + dt (nu lap u + g), r* = r + dt u*; walls placed at t + dt from
+//!    the exact tank kinematics; the collision guard;
+//! 3. particle number density and free-surface detection;
+//! 4. the pressure Poisson equation: assembly, source, preconditioned CG solve;
+//! 5. pressure-gradient correction of velocity and position, particle shifting and the dynamic
+//!    pair collision;
+//! 6. the wall guard and health checks (finite values, particles inside the tank, displacement
+//!    within the skin);
+//! 7. the force and moment on the tank.
+//!
+//! A sub-step reads the solver's state and returns a [`SubstepResult`]; the caller commits it.
+
+use super::error::SolverError;
+use super::kinematics::{TankKinematics, TankMotion};
+use super::neighbours::{self, NeighbourList, Pairs};
+use super::operators::{self, Operators};
+use super::pair_collision;
+use super::pressure::pcg::{self, Preconditioner};
+use super::pressure::reuse::FrozenMultigrid;
+use super::pressure::{self, NOT_UNKNOWN, PressureSystem};
+use super::scheme::{self, SourceModel};
+use super::solver::{Solver, StepProfile};
+use super::{DIM, Vec2};
+use rayon::prelude::*;
+use std::time::Instant;
+
+/// Result of a sub-step before it is committed.
+pub(super) struct SubstepResult {
+    pub position: Vec<Vec2>,
+    pub velocity: Vec<Vec2>,
+    pub pressure: Vec<f64>,
+    pub density_number: Vec<f64>,
+    pub iterations: usize,
+    pub residual: f64,
+    pub courant: f64,
+    pub min_pair: f64,
+    pub surface: usize,
+    pub trapped: usize,
+    /// Fluid particles the wall guard put back inside the tank.
+    pub wall_contacts: usize,
+    /// Force of the fluid on the tank in this sub-step, inertial frame \[N\].
+    pub force: Vec2,
+    /// Its moment about the pivot [N m].
+    pub moment: f64,
+    pub ppe_multigrid: Option<FrozenMultigrid>,
+    pub profile: StepProfile,
+}
+
+pub(super) enum SubstepFailure {
+    /// Moved beyond the neighbour-list skin: retry with a smaller dt.
+    TooFar(f64),
+    Fatal(SolverError),
+}
+
+/// Times consecutive phases: each `lap` adds the time since the previous one to a field.
+struct PhaseClock(Instant);
+
+impl PhaseClock {
+    fn start() -> Self {
+        Self(Instant::now())
+    }
+
+    fn lap(&mut self, into: &mut f64) {
+        let now = Instant::now();
+        *into += (now - self.0).as_secs_f64();
+        self.0 = now;
+    }
+}
+
+/// The particles' predicted state, which the phases after the prediction update in place.
+struct Predicted {
+    position: Vec<Vec2>,
+    velocity: Vec<Vec2>,
+}
+
+/// The solved pressure and what the solve reports.
+struct SolvedPressure {
+    pressure: Vec<f64>,
+    iterations: usize,
+    residual: f64,
+    multigrid: Option<FrozenMultigrid>,
+}
+
+/// What the health pass found: the largest Courant number and the wall guard's contacts.
+struct Health {
+    courant: f64,
+    wall_contacts: usize,
+}
+
+impl Solver {
+    pub(super) fn substep(
+        &self,
+        dt: f64,
+        motion: &dyn TankMotion,
+    ) -> Result<SubstepResult, SubstepFailure> {
+        let (mut profile, mut clock) = (StepProfile::default(), PhaseClock::start());
+        let t_next = self.time + dt;
+        let kin_next = motion.kinematics(t_next);
+        if !kin_next.is_finite() {
+            return Err(SubstepFailure::Fatal(SolverError::InvalidMotion {
+                time: t_next,
+            }));
+        }
+        let n_a = self.particles.n_active();
+        let list = neighbours::build(&self.particles.position, n_a, self.search_radius());
+        clock.lap(&mut profile.search);
+
+        let mut state = self.predict(&list, dt, &kin_next);
+        let min_pair = self.collision_guard(&list, &mut state, dt);
+        clock.lap(&mut profile.predict);
+
+        let pairs = Pairs::build(&state.position, &list, self.lattice.re);
+        let ops = Operators {
+            pairs: &pairs,
+            lattice: self.lattice,
+            n_pressure: n_a,
+        };
+        let density_number: Vec<f64> = (0..n_a)
+            .into_par_iter()
+            .map(|i| ops.number_density(i))
+            .collect();
+        let l0 = self.spacing();
+        let surface: Vec<bool> = (0..n_a)
+            .into_par_iter()
+            .map(|i| ops.is_surface(i, density_number[i], l0))
+            .collect();
+        let n_surface = surface.iter().filter(|s| **s).count();
+        clock.lap(&mut profile.density);
+
+        let alpha_over_dt2 = self.compressibility() / (dt * dt);
+        let system = pressure::assemble(&ops, &surface, self.scene.density, alpha_over_dt2);
+        clock.lap(&mut profile.assembly);
+        let (rhs, start) = self.pressure_equation(&ops, &system, &density_number, &state, dt);
+        clock.lap(&mut profile.density);
+        let solved = self
+            .solve_pressure(&system, &rhs, start)
+            .map_err(SubstepFailure::Fatal)?;
+        clock.lap(&mut profile.solve);
+
+        let shift = self.shifts(&ops, &list, &surface, &state, dt, &kin_next);
+        self.correct(&ops, &solved.pressure, &shift, &mut state, dt);
+        if let Some(options) = self.settings.scheme.pair_collision {
+            self.pair_collision(options, &list, &mut state, dt);
+        }
+        if !shift.is_empty() {
+            self.carry_velocity_with_shift(&ops, &shift, &mut state);
+        }
+
+        let health = self.guard_and_check(&mut state, &solved.pressure, dt, &kin_next)?;
+        let (force, moment) = self.loads_on_tank(&state, dt, &kin_next);
+        clock.lap(&mut profile.correction);
+        Ok(SubstepResult {
+            position: state.position,
+            velocity: state.velocity,
+            pressure: solved.pressure,
+            density_number,
+            iterations: solved.iterations,
+            residual: solved.residual,
+            courant: health.courant,
+            min_pair: if min_pair.is_finite() { min_pair } else { l0 },
+            surface: n_surface,
+            trapped: system.trapped,
+            wall_contacts: health.wall_contacts,
+            force,
+            moment,
+            ppe_multigrid: solved.multigrid,
+            profile,
+        })
+    }
+
+    /// The compressibility the pressure equation carries \[1/Pa\].
+    fn compressibility(&self) -> f64 {
+        self.settings
+            .scheme
+            .effective_compressibility(self.scene.density)
+    }
+
+    /// Explicit prediction of the fluid's velocity (viscosity and gravity) at the start
+    /// positions and of its positions; walls and dummies placed where the tank puts them at
+    /// the sub-step's end.
+    fn predict(&self, list: &NeighbourList, dt: f64, kin_next: &TankKinematics) -> Predicted {
+        let p = &self.particles;
+        let (n_f, n, pivot) = (p.n_fluid, p.len(), self.scene.pivot);
+        let gravity = Vec2::new(0.0, -self.scene.gravity);
+        let nu = self.scene.viscosity;
+        let velocity: Vec<Vec2> = (0..n)
+            .into_par_iter()
+            .map(|i| {
+                if i < n_f {
+                    let visc = if nu > 0.0 {
+                        operators::laplacian_vector_from_list(
+                            &self.lattice,
+                            list,
+                            &p.position,
+                            i,
+                            &p.velocity,
+                        ) * nu
+                    } else {
+                        Vec2::zeros()
+                    };
+                    p.velocity[i] + (visc + gravity) * dt
+                } else {
+                    kin_next.velocity_of(p.home(i), pivot)
+                }
+            })
+            .collect();
+        let position: Vec<Vec2> = (0..n)
+            .into_par_iter()
+            .map(|i| {
+                if i < n_f {
+                    p.position[i] + velocity[i] * dt
+                } else {
+                    kin_next.to_inertial(p.home(i), pivot)
+                }
+            })
+            .collect();
+        Predicted { position, velocity }
+    }
+
+    /// The collision guard on the predicted state (Koshizuka, Shibata & Murotani 2018): pairs
+    /// closer than [`scheme::collision::DISTANCE`] l0 that approach exchange an inelastic
+    /// impulse, every pair read from the same state (deterministic). Returns the smallest fluid
+    /// pair distance.
+    fn collision_guard(&self, list: &NeighbourList, state: &mut Predicted, dt: f64) -> f64 {
+        let n_f = self.particles.n_fluid;
+        let col_dist = scheme::collision::DISTANCE * self.spacing();
+        let e = scheme::collision::RESTITUTION;
+        let (position, velocity) = (&state.position, &state.velocity);
+        let guard: Vec<(Vec2, f64)> = (0..n_f)
+            .into_par_iter()
+            .map(|i| {
+                let (xi, ui) = (position[i], velocity[i]);
+                let mut du = Vec2::zeros();
+                let mut min_r = f64::INFINITY;
+                for &j in list.of(i) {
+                    let j = j as usize;
+                    let r_ij = position[j] - xi;
+                    let r = r_ij.norm();
+                    if j < n_f {
+                        min_r = min_r.min(r);
+                    }
+                    if r < col_dist && r > 0.0 {
+                        let nrm = r_ij / r;
+                        let approach = (ui - velocity[j]).dot(&nrm);
+                        if approach > 0.0 {
+                            let share = if j < n_f { 0.5 } else { 1.0 };
+                            du -= nrm * ((1.0 + e) * share * approach);
+                        }
+                    }
+                }
+                (du, min_r)
+            })
+            .collect();
+        let mut min_pair = f64::INFINITY;
+        for (i, (du, min_r)) in guard.iter().enumerate() {
+            state.velocity[i] += du;
+            state.position[i] += du * dt;
+            min_pair = min_pair.min(*min_r);
+        }
+        min_pair
+    }
+
+    /// The right-hand side of the pressure equation per unknown, and its start value (the
+    /// last pressure): the scheme's source plus the compressible continuity equation's memory
+    /// (alpha / dt^2) p_old.
+    fn pressure_equation(
+        &self,
+        ops: &Operators,
+        system: &PressureSystem,
+        density_number: &[f64],
+        state: &Predicted,
+        dt: f64,
+    ) -> (Vec<f64>, Vec<f64>) {
+        let p = &self.particles;
+        let opts = &self.settings.scheme;
+        let n_f = p.n_fluid;
+        let n0 = self.lattice.n0;
+        let alpha = self.compressibility();
+        let alpha_over_dt2 = alpha / (dt * dt);
+        let kappa_alpha = self.lattice.compression_response * alpha;
+        let compressed = opts.density_follows_compression;
+        let share = opts.relaxation().per_sub_step(dt);
+        let source = |i: usize| -> f64 {
+            // A compressible fluid under pressure p is denser by alpha p, which the lattice
+            // sum reads as kappa alpha p (`compression_response`): the density feedback
+            // corrects the departure from that, not from n0 (else it reads the compression of
+            // the deep fluid as an error and over-pressures it). A wall particle's
+            // neighbourhood is partly rigid wall, so its number density rises only by its
+            // fluid neighbours' share of that (with `density_follows_compression`).
+            let compression = if compressed && i >= n_f && density_number[i] > 0.0 {
+                kappa_alpha * ops.fluid_number_density(i, n_f) / density_number[i]
+            } else {
+                kappa_alpha
+            };
+            let deviation = (density_number[i] - n0) / n0 - compression * p.pressure[i];
+            let feedback = share * deviation / (dt * dt);
+            match opts.source {
+                SourceModel::Density { .. } => feedback,
+                SourceModel::Mixed { .. } => -ops.divergence(i, &state.velocity) / dt + feedback,
+            }
+        };
+        let rhs: Vec<f64> = system
+            .particle_of
+            .par_iter()
+            .map(|&i| source(i as usize) + alpha_over_dt2 * p.pressure[i as usize])
+            .collect();
+        let start: Vec<f64> = system
+            .particle_of
+            .iter()
+            .map(|&i| p.pressure[i as usize])
+            .collect();
+        (rhs, start)
+    }
+
+    /// Solves the pressure equation from `x` and returns every particle's pressure, negative
+    /// values clamped to zero (the usual choice: no tension in the liquid).
+    fn solve_pressure(
+        &self,
+        system: &PressureSystem,
+        rhs: &[f64],
+        mut x: Vec<f64>,
+    ) -> Result<SolvedPressure, SolverError> {
+        let (tolerance, max_it) = (
+            self.settings.ppe_tolerance,
+            self.settings.ppe_max_iterations,
+        );
+        let multigrid = matches!(
+            self.settings.preconditioner,
+            Preconditioner::Multigrid | Preconditioner::Auto
+        );
+        let n_a = self.particles.n_active();
+        let (solve, kept) = if multigrid {
+            let kept = self.ppe_multigrid.as_ref().filter(|m| !m.is_stale(n_a));
+            let (solve, mg) =
+                FrozenMultigrid::solve_building_next(kept, system, rhs, &mut x, tolerance, max_it);
+            (solve, Some(mg))
+        } else {
+            let kind = self.settings.preconditioner;
+            let solve = pcg::solve(&system.matrix, rhs, &mut x, tolerance, max_it, kind);
+            (solve, None)
+        };
+        if !solve.converged {
+            return Err(SolverError::PressureNotConverged {
+                iterations: solve.iterations,
+                relative_residual: solve.relative_residual,
+                time: self.time,
+            });
+        }
+        let pressure: Vec<f64> = (0..self.particles.len())
+            .map(|i| {
+                if i < n_a && system.unknown_of[i] != NOT_UNKNOWN {
+                    x[system.unknown_of[i] as usize].max(0.0)
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        Ok(SolvedPressure {
+            pressure,
+            iterations: solve.iterations,
+            residual: solve.relative_residual,
+            multigrid: kept,
+        })
+    }
+
+    /// Particle shifting (Lind et al. 2012 in MPS form, velocity-scaled after Skillen et al.
+    /// 2013): interior particles move down the gradient of particle concentration; particles
+    /// at or next to the surface do not. Empty when the scheme does not shift.
+    fn shifts(
+        &self,
+        ops: &Operators,
+        list: &NeighbourList,
+        surface: &[bool],
+        state: &Predicted,
+        dt: f64,
+        kin_next: &TankKinematics,
+    ) -> Vec<Vec2> {
+        let opts = &self.settings.scheme;
+        if opts.shifting <= 0.0 {
+            return Vec::new();
+        }
+        let (n_f, n_a) = (self.particles.n_fluid, self.particles.n_active());
+        let (l0, n0, pivot) = (self.spacing(), self.lattice.n0, self.scene.pivot);
+        (0..n_f)
+            .into_par_iter()
+            .map(|i| {
+                if surface[i]
+                    || list
+                        .of(i)
+                        .iter()
+                        .any(|&j| (j as usize) < n_a && surface[j as usize])
+                {
+                    return Vec2::zeros();
+                }
+                let mut g = Vec2::zeros();
+                for (_, r_ij, r, w) in ops.pairs(i) {
+                    g += r_ij * (w / (r * r));
+                }
+                // The diffusion coefficient scales with the distance the particle travels in
+                // the step, so slow flows are hardly shifted; capped so that a fast flow's
+                // shift stays within the neighbour-list skin.
+                let u_rel =
+                    state.velocity[i] - kin_next.velocity_at_inertial(state.position[i], pivot);
+                let coef = (opts.shifting * l0 * u_rel.norm() * dt)
+                    .min(scheme::SHIFTING_MAX_DIFFUSION * l0 * l0);
+                let d = g * (-(DIM as f64) / n0 * coef);
+                let cap = 0.1 * l0;
+                if d.norm() > cap {
+                    d * (cap / d.norm())
+                } else {
+                    d
+                }
+            })
+            .collect()
+    }
+
+    /// The pressure-gradient correction of the fluid's velocity and position, with the shift.
+    /// With `density_follows_compression` a particle compressed by e = alpha p is denser by
+    /// (1 + e) and the kernel-sum gradient reads (1 + kappa e) times the true one: both divided
+    /// out.
+    fn correct(
+        &self,
+        ops: &Operators,
+        pressure: &[f64],
+        shift: &[Vec2],
+        state: &mut Predicted,
+        dt: f64,
+    ) {
+        let n_f = self.particles.n_fluid;
+        let compressed = self.settings.scheme.density_follows_compression;
+        let (alpha, response) = (self.compressibility(), self.lattice.compression_response);
+        let density = self.scene.density;
+        let correction: Vec<Vec2> = (0..n_f)
+            .into_par_iter()
+            .map(|i| {
+                let scale = if compressed {
+                    let e = alpha * pressure[i];
+                    1.0 / ((1.0 + e) * (1.0 + response * e))
+                } else {
+                    1.0
+                };
+                ops.pressure_gradient(i, pressure) * (-dt * scale / density)
+            })
+            .collect();
+        for (i, c) in correction.iter().enumerate() {
+            state.velocity[i] += c;
+            state.position[i] += c * dt;
+            if let Some(s) = shift.get(i) {
+                state.position[i] += s;
+            }
+        }
+    }
+
+    /// Close pairs that still approach after the correction share their approach (Jandaghian
+    /// et al. 2021; every pair read from the same state: deterministic).
+    fn pair_collision(
+        &self,
+        options: scheme::PairCollision,
+        list: &NeighbourList,
+        state: &mut Predicted,
+        dt: f64,
+    ) {
+        let dv = pair_collision::velocity_changes(
+            options,
+            self.spacing(),
+            list,
+            &state.position,
+            &state.velocity,
+            self.particles.n_fluid,
+        );
+        let moving = state.velocity.iter_mut().zip(state.position.iter_mut());
+        for ((u, x), d) in moving.zip(&dv) {
+            *u += d;
+            *x += d * dt;
+        }
+    }
+
+    /// A shifted particle carries the velocity of the place it moved to, not of the place it
+    /// left: u += (dr . grad) u, to first order (Lind et al. 2012, who correct every
+    /// hydrodynamic variable after the shift; MPS gradient model).
+    fn carry_velocity_with_shift(&self, ops: &Operators, shift: &[Vec2], state: &mut Predicted) {
+        let (n_f, n0) = (self.particles.n_fluid, self.lattice.n0);
+        let velocity = &state.velocity;
+        let du: Vec<Vec2> = (0..n_f)
+            .into_par_iter()
+            .map(|i| {
+                let d = shift[i];
+                if d == Vec2::zeros() {
+                    return d;
+                }
+                let mut acc = Vec2::zeros();
+                for (j, r_ij, r, w) in ops.pairs(i) {
+                    acc += (velocity[j] - velocity[i]) * (w / (r * r) * r_ij.dot(&d));
+                }
+                acc * (DIM as f64 / n0)
+            })
+            .collect();
+        for (u, d) in state.velocity.iter_mut().zip(&du) {
+            *u += d;
+        }
+    }
+
+    /// One pass over the fluid: how far each particle moved relative to the tank, the wall
+    /// guard, and the health checks. The wall guard: at an impact the pressure may not stop a
+    /// particle within one sub-step; one that crossed a wall surface in an allowed move is put
+    /// back on it and its velocity into the wall (relative to the tank) reflected with the
+    /// collision guard's restitution. It is the tank pushing the fluid, so the force includes
+    /// it; the count is reported.
+    fn guard_and_check(
+        &self,
+        state: &mut Predicted,
+        pressure: &[f64],
+        dt: f64,
+        kin_next: &TankKinematics,
+    ) -> Result<Health, SubstepFailure> {
+        let p = &self.particles;
+        let sc = &self.scene;
+        let (n_f, l0, pivot) = (p.n_fluid, self.spacing(), sc.pivot);
+        let t_next = self.time + dt;
+        let e = scheme::collision::RESTITUTION;
+        let (kin_now, skin_move, l_half) = (self.kinematics, 0.5 * self.skin() * l0, 0.5 * l0);
+        let walls = (Vec2::new(sc.tank_length, sc.tank_height), skin_move);
+        let checks: Vec<(f64, bool, f64, Option<SolverError>)> = state.position[..n_f]
+            .par_iter_mut()
+            .zip(state.velocity[..n_f].par_iter_mut())
+            .enumerate()
+            .map(|(i, (x, u))| {
+                let moved =
+                    (kin_next.to_tank(*x, pivot) - kin_now.to_tank(p.position[i], pivot)).norm();
+                let contact = keep_inside(kin_next, pivot, walls, e, x, u);
+                let non_finite = |quantity| {
+                    Some(SolverError::NonFinite {
+                        quantity,
+                        particle: p.id[i] as usize,
+                        time: t_next,
+                    })
+                };
+                if !(x.x.is_finite() && x.y.is_finite()) {
+                    return (moved, contact, 0.0, non_finite("position"));
+                }
+                if !(u.x.is_finite() && u.y.is_finite()) {
+                    return (moved, contact, 0.0, non_finite("velocity"));
+                }
+                if !pressure[i].is_finite() {
+                    return (moved, contact, 0.0, non_finite("pressure"));
+                }
+                let q_new = kin_next.to_tank(*x, pivot);
+                let outside = q_new.x < -l_half
+                    || q_new.x > sc.tank_length + l_half
+                    || q_new.y < -l_half
+                    || q_new.y > sc.tank_height + l_half;
+                let err = outside.then(|| SolverError::ParticleEscaped {
+                    particle: p.id[i] as usize,
+                    tank_x: q_new.x,
+                    tank_z: q_new.y,
+                    time: t_next,
+                });
+                let u_rel = (*u - kin_next.velocity_at_inertial(*x, pivot)).norm();
+                (moved, contact, u_rel * dt / l0, err)
+            })
+            .collect();
+        // A sub-step that moved a particle further than the neighbour-list skin allows is
+        // retried shorter before anything else is judged: a shorter step may avoid what went
+        // wrong. (Non-finite moves are reported below as such.)
+        let max_move = checks
+            .iter()
+            .map(|c| c.0)
+            .filter(|m| m.is_finite())
+            .fold(0.0, f64::max);
+        if max_move > skin_move {
+            return Err(SubstepFailure::TooFar(max_move / l0));
+        }
+        let mut health = Health {
+            courant: 0.0,
+            wall_contacts: 0,
+        };
+        for (_, contact, c, err) in checks {
+            if let Some(e) = err {
+                return Err(SubstepFailure::Fatal(e));
+            }
+            health.wall_contacts += usize::from(contact);
+            health.courant = health.courant.max(c);
+        }
+        Ok(health)
+    }
+
+    /// Force and moment of the fluid on the tank (inertial frame, moment about the pivot) from
+    /// the fluid's momentum balance: the tank and gravity are the only external forces on the
+    /// fluid, so F_tank = -sum m (du/dt - g). Exact in the mean whatever the pressure noise
+    /// (Newton's third law), unlike a pressure integral.
+    fn loads_on_tank(&self, state: &Predicted, dt: f64, kin_next: &TankKinematics) -> (Vec2, f64) {
+        let p = &self.particles;
+        let gravity = Vec2::new(0.0, -self.scene.gravity);
+        let mass = self.particle_mass();
+        let origin = Vec2::new(kin_next.pose.x, kin_next.pose.z) + self.scene.pivot;
+        let (f, m) = (0..p.n_fluid)
+            .map(|i| {
+                let fi = ((state.velocity[i] - p.velocity[i]) / dt - gravity) * mass;
+                let arm = state.position[i] - origin;
+                (fi, arm.x * fi.y - arm.y * fi.x)
+            })
+            .fold((Vec2::zeros(), 0.0), |(fa, ma), (fi, mi)| {
+                (fa + fi, ma + mi)
+            });
+        (-f, -m)
+    }
+}
+
+/// Puts a fluid particle that lies beyond a wall surface of the tank (`bounds` = length,
+/// height in the tank frame), by no more than `band`, back onto it and reflects its velocity
+/// into that wall, relative to the wall, with restitution `e`. Returns whether it did. One
+/// further out has gone through the wall layer: that is left for the escape check to report,
+/// not hidden.
+pub(super) fn keep_inside(
+    kin: &TankKinematics,
+    pivot: Vec2,
+    (bounds, band): (Vec2, f64),
+    e: f64,
+    x: &mut Vec2,
+    u: &mut Vec2,
+) -> bool {
+    let q = kin.to_tank(*x, pivot);
+    let inside = q.sup(&Vec2::zeros()).inf(&bounds);
+    if inside == q || (inside - q).amax() > band {
+        return false;
+    }
+    let wall = kin.velocity_of(inside, pivot);
+    let mut rel = kin.rotate_to_tank(*u - wall);
+    for axis in 0..2 {
+        if q[axis] < 0.0 {
+            rel[axis] = rel[axis].max(-e * rel[axis]);
+        } else if q[axis] > bounds[axis] {
+            rel[axis] = rel[axis].min(-e * rel[axis]);
+        }
+    }
+    *x = kin.to_inertial(inside, pivot);
+    *u = wall + kin.rotate_to_inertial(rel);
+    true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mps::kinematics::TankPose;
+
+    #[test]
+    fn the_wall_guard_puts_a_particle_back_on_the_wall_it_crossed() {
+        // A tank rolled by 0.3 rad, moving and spinning, 1 m x 0.5 m, pivot at its bottom centre.
+        let kin = TankKinematics {
+            pose: TankPose::new(0.2, -0.1, 0.3),
+            velocity: TankPose::new(0.5, 0.2, 0.4),
+            acceleration: TankPose::ZERO,
+        };
+        let (pivot, e) = (Vec2::new(0.5, 0.0), 0.2);
+        let walls = (Vec2::new(1.0, 0.5), 0.01);
+        // Tank-frame velocity relative to the wall (at the point the particle is put back on):
+        // into the right wall and the roof.
+        let rel_in = Vec2::new(2.0, 0.7);
+        let q_out = Vec2::new(1.004, 0.502);
+        let mut x = kin.to_inertial(q_out, pivot);
+        let mut u = kin.velocity_of(Vec2::new(1.0, 0.5), pivot) + kin.rotate_to_inertial(rel_in);
+        assert!(keep_inside(&kin, pivot, walls, e, &mut x, &mut u));
+        let q = kin.to_tank(x, pivot);
+        assert!((q - Vec2::new(1.0, 0.5)).norm() < 1e-12, "{q:?}");
+        let rel = kin.rotate_to_tank(u - kin.velocity_of(q, pivot));
+        assert!(
+            (rel - Vec2::new(-e * 2.0, -e * 0.7)).norm() < 1e-12,
+            "{rel:?}"
+        );
+        // Crossed the left wall but already moving away from it: placed back, velocity kept.
+        let q_out = Vec2::new(-0.003, 0.2);
+        let rel_away = Vec2::new(0.3, -0.1);
+        let mut x = kin.to_inertial(q_out, pivot);
+        let mut u = kin.velocity_of(Vec2::new(0.0, 0.2), pivot) + kin.rotate_to_inertial(rel_away);
+        assert!(keep_inside(&kin, pivot, walls, e, &mut x, &mut u));
+        let q = kin.to_tank(x, pivot);
+        assert!((q - Vec2::new(0.0, 0.2)).norm() < 1e-12, "{q:?}");
+        let rel = kin.rotate_to_tank(u - kin.velocity_of(q, pivot));
+        assert!((rel - rel_away).norm() < 1e-12, "{rel:?}");
+        // Left alone, bit for bit: a particle through the wall layer (further than the band; the
+        // escape check reports it, the guard does not hide it) and one inside.
+        for q in [Vec2::new(1.02, 0.2), Vec2::new(0.3, 0.1)] {
+            let (x0, u0) = (kin.to_inertial(q, pivot), Vec2::new(1.0, -2.0));
+            let (mut x, mut u) = (x0, u0);
+            assert!(!keep_inside(&kin, pivot, walls, e, &mut x, &mut u));
+            assert_eq!((x, u), (x0, u0));
+        }
+    }
+}
