@@ -46,11 +46,13 @@ fn run(info: &ModelInfo, (_, integers, reals): &Configuration) -> Result<(u64, S
     }
     fmu.initialize(0.0)?;
     let motion = ["motion.x", "motion.z", "motion.theta"].map(|n| vr(info, n));
-    let outputs: Vec<_> = info
+    // In the order of (type, value reference), which does not depend on the table's layout.
+    let mut outputs: Vec<_> = info
         .variables
         .iter()
         .filter(|v| v.causality == Causality::Output)
         .collect();
+    outputs.sort_by_key(|v| (v.var_type, v.value_reference));
     let mut hash = Fnv(0xcbf2_9ce4_8422_2325);
     let h = 0.01;
     let mut last = String::new();
@@ -88,6 +90,7 @@ fn main() -> Result<(), String> {
         ("particles, standard", &[("solver.scheme", 0)], &[]),
         ("particles, improved", &[("solver.scheme", 1)], &[]),
         ("particles, smooth", &[("solver.scheme", 2)], &[]),
+        ("linear", &[("solver.model", 1)], &[]),
         (
             "particles, improved, 2.4 l0, collision, 8 m/s",
             &[("solver.scheme", 1)],
@@ -103,7 +106,6 @@ fn main() -> Result<(), String> {
             &[("solver.sound_speed", 8.0)],
         ),
         ("particles, impact", &[("solver.scheme", 3)], &[]),
-        ("linear", &[("solver.model", 1)], &[]),
     ];
     for c in &configurations {
         let (hash, last) = run(&info, c)?;

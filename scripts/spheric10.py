@@ -17,7 +17,7 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 # The impact setting at SPHERIC 10's 8 m/s (SchemeOptions::impact; docs/validation.md#the-impact-setting).
-IMPACT_SETTING = "improved+radius-2.4+pair-collision+sound-speed-8"
+IMPACT_SETTING = "impact"
 ROOT = os.path.abspath(os.path.join(HERE, ".."))
 sys.path.insert(0, HERE)
 from sweep import Runner  # noqa: E402

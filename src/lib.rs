@@ -60,4 +60,5 @@ pub mod modal;
 pub mod models;
 pub mod mps;
 pub mod physics;
+pub mod state_bytes;
 pub mod study;

@@ -19,6 +19,7 @@ const VR_SOUND_SPEED: u32 = 18;
 /// `solver.scheme`'s indices of the improved and the smooth (default) scheme.
 const IMPROVED: c_int = 1;
 const SMOOTH: c_int = 2;
+const IMPACT: c_int = 3;
 
 type Instantiate = unsafe extern "C" fn(
     *const c_char,
@@ -232,8 +233,8 @@ fn bad_calls_return_error_and_log_why() {
         );
         assert_eq!(set_integer(c, &VR_THREADS, 1, &1), OK);
         // So is a scheme that does not exist; the smooth scheme is taken.
-        assert_eq!(set_integer(c, &VR_SCHEME, 1, &3), ERROR);
-        assert!(logged(&sink, "2 (smooth)"), "{:?}", sink.lock().unwrap());
+        assert_eq!(set_integer(c, &VR_SCHEME, 1, &4), ERROR);
+        assert!(logged(&sink, "3 (impact)"), "{:?}", sink.lock().unwrap());
         assert_eq!(set_integer(c, &VR_SCHEME, 1, &SMOOTH), OK);
         // A bad parameter is reported at ExitInitializationMode, naming the parameter.
         assert_eq!(fmu.sym::<SetReal>("fmi2SetReal")(c, &VR_DEPTH, 1, &5.0), OK);
@@ -461,15 +462,15 @@ fn steps_agree(setting: &str, parameters: &[(u32, c_int)]) {
     }
 }
 
-/// The default scheme is the smooth one; a sound speed in it runs but logs that the impact
-/// setting is the improved scheme's.
+/// The default scheme is the smooth one; a sound speed in it runs but logs that impact peaks
+/// take the impact scheme.
 #[test]
 fn a_sound_speed_in_the_smooth_scheme_warns_at_initialisation() {
     let fmu = Fmu::load();
     let sink = Mutex::new(Vec::new());
     let cb = callbacks(&sink);
-    let needle = "not the impact setting";
-    for (scheme, warns) in [(SMOOTH, true), (IMPROVED, false)] {
+    let needle = "makes impact peaks spiky";
+    for (scheme, warns) in [(SMOOTH, true), (IMPROVED, false), (IMPACT, false)] {
         sink.lock().unwrap().clear();
         let c = instantiate(&fmu, &cb, GUID);
         assert!(!c.is_null());

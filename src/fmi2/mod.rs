@@ -6,6 +6,7 @@ pub mod abi;
 pub mod instance;
 pub mod model;
 pub mod osp;
+pub mod table;
 pub mod types;
 pub mod variables;
 pub mod xml;

@@ -17,14 +17,18 @@
 //! bottom, for the breadth. Outputs are computed when read, from a handful of coefficients the
 //! step leaves behind.
 
+mod kernels;
+mod physics;
 pub mod potential;
+mod state;
 
 use crate::mps::Vec2;
 use crate::mps::kinematics::{TankKinematics, TankMotion};
 use crate::mps::scene::{SceneConfig, SceneError};
 #[cfg(doc)]
 use crate::physics::STEEPNESS_LIMIT;
-use crate::physics::{PhysicsError, Quantity, TankPhysics, run_up_steepness};
+use crate::physics::run_up_steepness;
+use kernels::{Rotation, StepMap, dot, dot3, step_modes, sum_lanes};
 use potential::{Basin, Load, Mode};
 use std::fmt;
 
@@ -145,61 +149,6 @@ pub struct ModalTank {
     samples: Vec<(f64, TankKinematics)>,
 }
 
-/// sin and cos of a roll angle.
-#[derive(Clone, Copy, Debug)]
-struct Rotation {
-    sin: f64,
-    cos: f64,
-}
-
-impl Rotation {
-    /// Up to a quarter turn (every roll the linear model is meant for) from the Taylor series
-    /// to the 17th and 16th power, whose first omitted terms are below 1e-17 there, summed by
-    /// Estrin's scheme (a short chain of dependent operations): a few multiplications where
-    /// libm's range reduction costs a step's worth of time. Beyond, libm.
-    #[inline]
-    fn of(theta: f64) -> Self {
-        if theta.abs() > std::f64::consts::FRAC_PI_4 {
-            let (sin, cos) = theta.sin_cos();
-            return Self { sin, cos };
-        }
-        /// (-1)^k / (2k + 1)! and (-1)^k / (2k)!.
-        const SIN: [f64; 9] = [
-            1.0,
-            -1.0 / 6.0,
-            1.0 / 120.0,
-            -1.0 / 5040.0,
-            1.0 / 362880.0,
-            -1.0 / 39916800.0,
-            1.0 / 6227020800.0,
-            -1.0 / 1307674368000.0,
-            1.0 / 355687428096000.0,
-        ];
-        const COS: [f64; 9] = [
-            1.0,
-            -1.0 / 2.0,
-            1.0 / 24.0,
-            -1.0 / 720.0,
-            1.0 / 40320.0,
-            -1.0 / 3628800.0,
-            1.0 / 479001600.0,
-            -1.0 / 87178291200.0,
-            1.0 / 20922789888000.0,
-        ];
-        let y = theta * theta;
-        let (y2, y4) = (y * y, y * y * (y * y));
-        let y8 = y4 * y4;
-        let estrin = |c: &[f64; 9]| {
-            let pair = |k: usize| c[k] + c[k + 1] * y;
-            (pair(0) + pair(2) * y2) + (pair(4) + pair(6) * y2) * y4 + c[8] * y8
-        };
-        Self {
-            sin: theta * estrin(&SIN),
-            cos: estrin(&COS),
-        }
-    }
-}
-
 /// Force and moment of each pressure field per unit breadth and density, one array per
 /// component.
 #[derive(Clone, Debug, Default)]
@@ -227,28 +176,6 @@ struct ModeTable {
     zs: Vec<f64>,
     sigma2: Vec<f64>,
     inv_kappa: Vec<f64>,
-}
-
-/// Inputs of the sub-step update of a mode: its amplitude and rate at the start and the
-/// quadratic fits u0 + u1 s + u2 s^2 of the tilt forcing and a0 + a1 s + a2 s^2 of the angular
-/// acceleration.
-const STEP_INPUTS: usize = 8;
-
-/// Modes updated together: one vector register of f64 with AVX2.
-const LANES: usize = 4;
-
-/// Every mode's exact update over a sub-step of length `h` for forcing quadratic in time: the
-/// amplitude and rate at the end as linear combinations of the `STEP_INPUTS`. Stored by blocks
-/// of `LANES` modes, per block the weights of each input to the amplitudes and then to the
-/// rates, a row of `LANES` each, so that one block is one contiguous run of memory (a
-/// per-input array each would need more pointers than there are registers). Lanes past the
-/// last mode are zero.
-#[derive(Clone, Debug)]
-struct StepMap {
-    h: f64,
-    /// Whether the CPU has AVX2 (see `step_modes`).
-    avx2: bool,
-    blocks: Vec<[[f64; LANES]; 2 * STEP_INPUTS]>,
 }
 
 impl ModalTank {
@@ -555,52 +482,7 @@ impl ModalTank {
     }
 
     fn build_step_map(&mut self, h: f64) {
-        let n = self.modes.len();
-        let mut map = StepMap {
-            h,
-            #[cfg(target_arch = "x86_64")]
-            avx2: std::arch::is_x86_feature_detected!("avx2"),
-            #[cfg(not(target_arch = "x86_64"))]
-            avx2: false,
-            blocks: vec![[[0.0; LANES]; 2 * STEP_INPUTS]; n.div_ceil(LANES)],
-        };
-        let t = &self.table;
-        for (i, (m, &zeta)) in self.modes.iter().zip(&self.damping).enumerate() {
-            // The damped oscillator's transition over h, [y, y'] from [y, y'].
-            let (w, zw) = (m.sigma, zeta * m.sigma);
-            let wd = w * (1.0 - zeta * zeta).sqrt();
-            let (e, (sn, cs)) = ((-zw * h).exp(), (wd * h).sin_cos());
-            let pm = [
-                [e * (cs + zw / wd * sn), e * sn / wd],
-                [-e * w * w / wd * sn, e * (cs - zw / wd * sn)],
-            ];
-            // The particular solution y_p = p0 + p1 s + p2 s^2 of y'' + zs y' + sigma^2 y
-            // = f0 + f1 s + f2 s^2, and the end state from the start (y - y_p, y' - y_p').
-            let (inv_s2, zs) = (1.0 / t.sigma2[i], t.zs[i]);
-            let respond = |f: [f64; 3]| {
-                let p2 = f[2] * inv_s2;
-                let p1 = (f[1] - 2.0 * zs * p2) * inv_s2;
-                let p0 = (f[0] - 2.0 * p2 - zs * p1) * inv_s2;
-                (
-                    -pm[0][0] * p0 - pm[0][1] * p1 + p0 + (p1 + p2 * h) * h,
-                    -pm[1][0] * p0 - pm[1][1] * p1 + p1 + 2.0 * p2 * h,
-                )
-            };
-            let (block, lane) = (&mut map.blocks[i / LANES], i % LANES);
-            let (to_beta, to_rate) = block.split_at_mut(STEP_INPUTS);
-            [to_beta[0][lane], to_beta[1][lane]] = pm[0];
-            [to_rate[0][lane], to_rate[1][lane]] = pm[1];
-            for j in 0..3 {
-                let mut unit = [0.0; 3];
-                unit[j] = 1.0;
-                let (b, r) = respond(unit);
-                to_beta[2 + j][lane] = t.by_tilt[i] * b;
-                to_rate[2 + j][lane] = t.by_tilt[i] * r;
-                to_beta[5 + j][lane] = t.by_rotation[i] * b;
-                to_rate[5 + j][lane] = t.by_rotation[i] * r;
-            }
-        }
-        self.step_map = Some(map);
+        self.step_map = Some(StepMap::build(h, &self.modes, &self.damping, &self.table));
     }
 
     /// The drivers of `sample` (after an empty advance the means are the end's).
@@ -657,6 +539,30 @@ impl ModalTank {
             modal[i] * t.modal_coefficient(i, drivers, self.beta[i], self.beta_rate[i])
         });
         dot3(fixed, drivers) + acc
+    }
+
+    /// Sensor k's pressure of `sample` \[Pa\].
+    fn sensor_pressure_at(&self, k: usize, sample: Sample) -> f64 {
+        self.pressure_from(k, self.drivers_of(sample), || {
+            self.weighted(sample, &self.sensor_fields[k])
+        })
+    }
+
+    /// Sensor k's pressure \[Pa\]: below the mean surface the linear field, `field`; above it
+    /// (near the waterline, on the roof) the head of the local surface in the effective gravity
+    /// -`drivers[0]`. Never below zero (no tension).
+    fn pressure_from(
+        &self,
+        k: usize,
+        drivers: &[f64; FIXED_FIELDS],
+        field: impl FnOnce() -> f64,
+    ) -> f64 {
+        let rho = self.scene.density;
+        let p = match &self.sensor_surface_shapes[k] {
+            Some(shape) => drivers[0] * (self.elevation_with(shape) - self.scene.sensors[k].y),
+            None => field(),
+        };
+        (rho * p).max(0.0)
     }
 
     /// Sensor pressures \[Pa\] of `sample` (see `pressure_from`).
@@ -759,104 +665,6 @@ impl ModalTank {
     }
 }
 
-/// Advances every mode over one sub-step: `w` = [u0, u1, u2, a0, a1, a2], the forcing's
-/// quadratic fits. With AVX2 (detected when the step map is built) a block of modes is one
-/// vector register; both paths add the same products in the same order, so they agree to the
-/// bit.
-fn step_modes(map: &StepMap, w: [f64; 6], beta: &mut [f64], rate: &mut [f64]) {
-    #[cfg(target_arch = "x86_64")]
-    if map.avx2 {
-        // SAFETY: `avx2` is set only where the CPU has AVX2.
-        unsafe { step_modes_avx2(map, w, beta, rate) };
-        return;
-    }
-    let full = beta.len() / LANES;
-    for ((block, beta), rate) in map
-        .blocks
-        .iter()
-        .zip(beta.chunks_exact_mut(LANES))
-        .zip(rate.chunks_exact_mut(LANES))
-    {
-        let lanes = |s: &[f64]| -> [f64; LANES] { s.try_into().expect("LANES values") };
-        let (y1, v1) = step_block(block, w, lanes(beta), lanes(rate));
-        beta.copy_from_slice(&y1);
-        rate.copy_from_slice(&v1);
-    }
-    step_partial_block(map, w, &mut beta[full * LANES..], &mut rate[full * LANES..]);
-}
-
-/// The modes past the last whole block (their missing lanes have zero weights).
-fn step_partial_block(map: &StepMap, w: [f64; 6], beta: &mut [f64], rate: &mut [f64]) {
-    if beta.is_empty() {
-        return;
-    }
-    let (mut y, mut v) = ([0.0; LANES], [0.0; LANES]);
-    y[..beta.len()].copy_from_slice(beta);
-    v[..rate.len()].copy_from_slice(rate);
-    let (y1, v1) = step_block(&map.blocks[map.blocks.len() - 1], w, y, v);
-    let m = beta.len();
-    beta.copy_from_slice(&y1[..m]);
-    rate.copy_from_slice(&v1[..m]);
-}
-
-/// One block: `LANES` modes from their amplitudes y and rates v, input by input across the
-/// lanes: the amplitudes, the rates, then the forcing's coefficients.
-fn step_block(
-    block: &[[f64; LANES]; 2 * STEP_INPUTS],
-    w: [f64; 6],
-    y: [f64; LANES],
-    v: [f64; LANES],
-) -> ([f64; LANES], [f64; LANES]) {
-    let mut y1 = std::array::from_fn(|l| block[0][l] * y[l]);
-    let mut v1 = std::array::from_fn(|l| block[STEP_INPUTS][l] * y[l]);
-    let mut add = |j: usize, x: [f64; LANES]| {
-        for l in 0..LANES {
-            y1[l] += block[j][l] * x[l];
-            v1[l] += block[STEP_INPUTS + j][l] * x[l];
-        }
-    };
-    add(1, v);
-    for (j, &c) in w.iter().enumerate() {
-        add(2 + j, [c; LANES]);
-    }
-    (y1, v1)
-}
-
-/// `step_modes` with one AVX2 register per block's amplitudes and one per its rates
-/// (multiplies and adds, not fused, to agree with the portable path).
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn step_modes_avx2(map: &StepMap, w: [f64; 6], beta: &mut [f64], rate: &mut [f64]) {
-    use std::arch::x86_64::{
-        __m256d, _mm256_add_pd, _mm256_loadu_pd, _mm256_mul_pd, _mm256_set1_pd, _mm256_storeu_pd,
-    };
-    let forcing = w.map(|c| _mm256_set1_pd(c));
-    let full = beta.len() / LANES;
-    for (b, block) in map.blocks[..full].iter().enumerate() {
-        let at = b * LANES;
-        // SAFETY: rows are LANES f64 each; at + LANES <= beta.len() == rate.len().
-        unsafe {
-            let row = |j: usize| _mm256_loadu_pd(block[j].as_ptr());
-            let (y, v) = (
-                _mm256_loadu_pd(beta.as_ptr().add(at)),
-                _mm256_loadu_pd(rate.as_ptr().add(at)),
-            );
-            let combine = |first: usize| -> __m256d {
-                let mut acc = _mm256_mul_pd(row(first), y);
-                acc = _mm256_add_pd(acc, _mm256_mul_pd(row(first + 1), v));
-                for (j, &f) in forcing.iter().enumerate() {
-                    acc = _mm256_add_pd(acc, _mm256_mul_pd(row(first + 2 + j), f));
-                }
-                acc
-            };
-            let (y1, v1) = (combine(0), combine(STEP_INPUTS));
-            _mm256_storeu_pd(beta.as_mut_ptr().add(at), y1);
-            _mm256_storeu_pd(rate.as_mut_ptr().add(at), v1);
-        }
-    }
-    step_partial_block(map, w, &mut beta[full * LANES..], &mut rate[full * LANES..]);
-}
-
 impl ModeTable {
     /// Mode n's pressure coefficient R_n' = beta_n'' / kappa_n under `drivers`, at amplitude
     /// `beta` and rate `rate`.
@@ -871,46 +679,6 @@ impl ModeTable {
         let forcing = self.by_tilt[n] * -drivers[1] + self.by_rotation[n] * drivers[2];
         (forcing - self.zs[n] * rate - self.sigma2[n] * beta) * self.inv_kappa[n]
     }
-}
-
-/// sum of term(i) for i < n, in `LANES` partial sums: one running sum would make every
-/// addition wait for the one before.
-#[inline(always)]
-fn sum_lanes(n: usize, term: impl Fn(usize) -> f64) -> f64 {
-    let mut acc = [0.0; LANES];
-    let full = n - n % LANES;
-    for i in (0..full).step_by(LANES) {
-        for (l, a) in acc.iter_mut().enumerate() {
-            *a += term(i + l);
-        }
-    }
-    for (a, i) in acc.iter_mut().zip(full..n) {
-        *a += term(i);
-    }
-    (acc[0] + acc[1]) + (acc[2] + acc[3])
-}
-
-/// sum of a_i b_i in `LANES` partial sums over whole chunks (no bounds checks, one vector
-/// operation each) and the remainder.
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    let (ca, cb) = (a.chunks_exact(LANES), b.chunks_exact(LANES));
-    let tail: f64 = ca
-        .remainder()
-        .iter()
-        .zip(cb.remainder())
-        .map(|(x, y)| x * y)
-        .sum();
-    let mut acc = [0.0; LANES];
-    for (x, y) in ca.zip(cb) {
-        for l in 0..LANES {
-            acc[l] += x[l] * y[l];
-        }
-    }
-    ((acc[0] + acc[1]) + (acc[2] + acc[3])) + tail
-}
-
-fn dot3(a: &[f64], b: &[f64; FIXED_FIELDS]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 fn validate(scene: &SceneConfig, s: &ModalSettings) -> Result<(), SceneError> {
@@ -944,221 +712,6 @@ fn validate(scene: &SceneConfig, s: &ModalSettings) -> Result<(), SceneError> {
         );
     }
     Ok(())
-}
-
-/// Magic and version of the modal state bytes.
-const STATE_MAGIC: &[u8; 8] = b"MPSTLIN2";
-
-impl ModalTank {
-    /// Sensor k's pressure of `sample` \[Pa\].
-    fn sensor_pressure_at(&self, k: usize, sample: Sample) -> f64 {
-        self.pressure_from(k, self.drivers_of(sample), || {
-            self.weighted(sample, &self.sensor_fields[k])
-        })
-    }
-
-    /// Sensor k's pressure \[Pa\]: below the mean surface the linear field, `field`; above it
-    /// (near the waterline, on the roof) the head of the local surface in the effective gravity
-    /// -`drivers[0]`. Never below zero (no tension).
-    fn pressure_from(
-        &self,
-        k: usize,
-        drivers: &[f64; FIXED_FIELDS],
-        field: impl FnOnce() -> f64,
-    ) -> f64 {
-        let rho = self.scene.density;
-        let p = match &self.sensor_surface_shapes[k] {
-            Some(shape) => drivers[0] * (self.elevation_with(shape) - self.scene.sensors[k].y),
-            None => field(),
-        };
-        (rho * p).max(0.0)
-    }
-
-    /// Numbers that identify the scene and settings a state belongs to.
-    fn fingerprint(&self) -> Vec<f64> {
-        let sc = &self.scene;
-        let mut v = vec![
-            sc.tank_length,
-            sc.tank_height,
-            sc.tank_breadth,
-            sc.fluid_depth,
-            sc.density,
-            sc.viscosity,
-            sc.gravity,
-            sc.pivot.x,
-            sc.pivot.y,
-            self.modes.len() as f64,
-        ];
-        v.extend(&self.damping);
-        v.extend(sc.sensors.iter().flat_map(|p| [p.x, p.y]));
-        v.extend(sc.gauges.iter().copied());
-        v
-    }
-
-    /// Every number of the state, in a fixed order.
-    fn state_values(&self) -> Vec<f64> {
-        let k = &self.kinematics;
-        let cached = self.step_map.as_ref().map_or(0.0, |m| m.h);
-        let mut v = vec![
-            self.time,
-            self.substeps as f64,
-            self.steepness,
-            cached,
-            self.span,
-        ];
-        for p in [&k.pose, &k.velocity, &k.acceleration] {
-            v.extend([p.x, p.z, p.theta]);
-        }
-        v.extend(&self.beta);
-        v.extend(&self.beta_rate);
-        v.extend(&self.rate_start);
-        v.extend(self.end_drivers);
-        v.extend(self.mean_drivers);
-        v.extend(&self.sensor_max);
-        v
-    }
-
-    /// The complete state as bytes: magic, fingerprint, state, little-endian.
-    pub fn to_bytes(&self) -> Vec<u8> {
-        let (fp, state) = (self.fingerprint(), self.state_values());
-        let mut b = STATE_MAGIC.to_vec();
-        for part in [&fp, &state] {
-            b.extend_from_slice(&(part.len() as u64).to_le_bytes());
-            part.iter()
-                .for_each(|x| b.extend_from_slice(&x.to_le_bytes()));
-        }
-        b
-    }
-
-    /// Restores bytes from `to_bytes` of a model built from the same scene and settings.
-    pub fn restore_bytes(&mut self, bytes: &[u8]) -> Result<(), StateMismatch> {
-        let bad = |what: &str| StateMismatch(what.to_string());
-        let rest = bytes
-            .strip_prefix(STATE_MAGIC.as_slice())
-            .ok_or_else(|| bad("not a modal-model state"))?;
-        let mut values = rest
-            .chunks_exact(8)
-            .map(|c| f64::from_le_bytes(c.try_into().expect("chunks of eight bytes")));
-        let mut part = |expected: usize, what: &str| -> Result<Vec<f64>, StateMismatch> {
-            let n = values.next().map(|x| x.to_bits() as usize);
-            if n != Some(expected) {
-                return Err(bad(what));
-            }
-            let v: Vec<f64> = values.by_ref().take(expected).collect();
-            if v.len() != expected {
-                return Err(bad("truncated"));
-            }
-            Ok(v)
-        };
-        let fp = self.fingerprint();
-        if part(fp.len(), "scene or settings differ")? != fp {
-            return Err(bad("scene or settings differ"));
-        }
-        let v = part(self.state_values().len(), "state of another size")?;
-        if v.iter().any(|x| !x.is_finite()) {
-            return Err(bad("non-finite values"));
-        }
-        let n = self.modes.len();
-        let mut at = 0;
-        let mut take = |len: usize| {
-            let s = v[at..at + len].to_vec();
-            at += len;
-            s
-        };
-        let head = take(5);
-        let poses = take(9);
-        let pose = |i: usize| crate::mps::TankPose::new(poses[i], poses[i + 1], poses[i + 2]);
-        self.kinematics = TankKinematics {
-            pose: pose(0),
-            velocity: pose(3),
-            acceleration: pose(6),
-        };
-        self.time = head[0];
-        self.substeps = head[1] as usize;
-        self.steepness = head[2];
-        self.span = head[4];
-        self.step_map = None;
-        if head[3] > 0.0 {
-            self.build_step_map(head[3]);
-        }
-        self.beta = take(n);
-        self.beta_rate = take(n);
-        self.rate_start = take(n);
-        let drivers = |v: Vec<f64>| [v[0], v[1], v[2]];
-        self.end_drivers = drivers(take(FIXED_FIELDS));
-        self.mean_drivers = drivers(take(FIXED_FIELDS));
-        self.sensor_max = take(self.scene.sensors.len());
-        self.refresh_means();
-        Ok(())
-    }
-}
-
-/// Bytes that do not restore into this model.
-#[derive(Clone, Debug, PartialEq)]
-pub struct StateMismatch(pub String);
-
-impl fmt::Display for StateMismatch {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "cannot restore the linear model's state: {}", self.0)
-    }
-}
-
-impl std::error::Error for StateMismatch {}
-
-impl TankPhysics for ModalTank {
-    fn scene(&self) -> &SceneConfig {
-        &self.scene
-    }
-
-    fn kinematics(&self) -> TankKinematics {
-        self.kinematics
-    }
-
-    fn set_start_time(&mut self, t0: f64) {
-        ModalTank::set_start_time(self, t0);
-    }
-
-    fn place_rigidly(&mut self, kin: TankKinematics) -> Result<(), PhysicsError> {
-        Ok(ModalTank::place_rigidly(self, kin)?)
-    }
-
-    fn advance_to(&mut self, t_end: f64, motion: &dyn TankMotion) -> Result<(), PhysicsError> {
-        Ok(ModalTank::advance_to(self, t_end, motion)?)
-    }
-
-    fn read(&self, q: Quantity) -> f64 {
-        match q {
-            Quantity::SensorPressure(k) => self.sensor_pressure_at(k, Sample::End),
-            Quantity::SensorMax(k) => self.sensor_max(k),
-            Quantity::SensorMean(k) => self.sensor_pressure_at(k, Sample::Mean),
-            Quantity::ForceX => self.loads[0],
-            Quantity::ForceZ => self.loads[1],
-            Quantity::Moment => self.loads[2],
-            Quantity::GaugeElevation(k) => self.elevation_with(&self.gauge_shapes[k]),
-            Quantity::Steepness => self.steepness,
-            Quantity::Substeps => self.substeps as f64,
-            Quantity::FluidParticles
-            | Quantity::PpeIterations
-            | Quantity::WallContacts
-            | Quantity::MaxCourant
-            | Quantity::MinPairDistance => 0.0,
-        }
-    }
-
-    fn summary(&self) -> String {
-        format!(
-            "t = {:.4} s: linear model, {} sub-steps, run-up steepness {:.3}",
-            self.time, self.substeps, self.steepness
-        )
-    }
-
-    fn to_bytes(&self) -> Vec<u8> {
-        ModalTank::to_bytes(self)
-    }
-
-    fn restore_bytes(&mut self, bytes: &[u8]) -> Result<(), PhysicsError> {
-        Ok(ModalTank::restore_bytes(self, bytes)?)
-    }
 }
 
 impl ModalTank {

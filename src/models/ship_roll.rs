@@ -5,82 +5,103 @@
 
 use crate::fmi2::instance::standard_log_categories;
 use crate::fmi2::model::{CoSimModel, LogMessage};
-use crate::fmi2::variables::{ModelInfo, OspPort, OspPortKind, Unit, Variable};
+use crate::fmi2::table::{Declared, Table};
+use crate::fmi2::variables::{ModelInfo, OspPort, OspPortKind, Unit};
 
 pub const GUID: &str = "{0b6f7a52-9c1e-4d8f-b3a4-2e5d6c7f8a91}";
 
-const VR_INERTIA: u32 = 1;
-const VR_ADDED_INERTIA: u32 = 2;
-const VR_DAMPING: u32 = 3;
-const VR_RESTORING: u32 = 4;
-const VR_WAVE_MOMENT: u32 = 5;
-const VR_WAVE_PERIOD: u32 = 6;
-const VR_THETA0: u32 = 7;
+/// Value reference of `tank.moment`.
 const VR_TANK_MOMENT: u32 = 100;
-const VR_THETA: u32 = 200;
-const VR_OMEGA: u32 = 201;
-const VR_ALPHA: u32 = 202;
 
 /// Largest integration sub-step \[s\].
 const MAX_DT: f64 = 1e-3;
 
-/// The variable table of ShipRoll (defaults: a test rig with a 1.3 s natural period).
-pub fn model_info() -> ModelInfo {
-    let d = ShipRoll::default();
-    let v = vec![
-        Variable::real_parameter(
+/// A declaration of this model.
+type D = Declared<ShipRoll>;
+
+/// A getter and setter of a Real field.
+macro_rules! field {
+    ($field:ident) => {
+        (
+            |m: &ShipRoll, _| m.$field,
+            |m: &mut ShipRoll, _, v| {
+                m.$field = v;
+                Ok(())
+            },
+        )
+    };
+}
+
+fn declarations() -> Vec<D> {
+    vec![
+        D::parameter(
             "ship.inertia",
-            VR_INERTIA,
+            1,
             "kg.m2",
-            d.inertia,
             "Roll inertia I",
+            field!(inertia),
         ),
-        Variable::real_parameter(
+        D::parameter(
             "ship.added_inertia",
-            VR_ADDED_INERTIA,
+            2,
             "kg.m2",
-            d.added_inertia,
             "Added roll inertia a",
+            field!(added_inertia),
         ),
-        Variable::real_parameter(
+        D::parameter(
             "ship.damping",
-            VR_DAMPING,
+            3,
             "N.m.s/rad",
-            d.damping,
             "Linear roll damping b",
+            field!(damping),
         ),
-        Variable::real_parameter(
+        D::parameter(
             "ship.restoring",
-            VR_RESTORING,
+            4,
             "N.m/rad",
-            d.restoring,
             "Roll restoring stiffness c",
+            field!(restoring),
         ),
-        Variable::real_parameter(
+        D::parameter(
             "wave.moment_amplitude",
-            VR_WAVE_MOMENT,
+            5,
             "N.m",
-            d.wave_moment,
             "Amplitude M0 of the harmonic wave moment",
+            field!(wave_moment),
         ),
-        Variable::real_parameter(
+        D::parameter(
             "wave.period",
-            VR_WAVE_PERIOD,
+            6,
             "s",
-            d.wave_period,
             "Period of the wave moment",
+            field!(wave_period),
         ),
-        Variable::real_parameter("roll.theta0", VR_THETA0, "rad", 0.0, "Initial roll angle"),
-        Variable::real_input(
+        D::parameter(
+            "roll.theta0",
+            7,
+            "rad",
+            "Initial roll angle",
+            field!(theta0),
+        ),
+        D::input(
             "tank.moment",
             VR_TANK_MOMENT,
             "N.m",
             "Moment of the tank on the vessel, positive as theta",
+            field!(tank_moment),
         ),
-        Variable::real_output("roll.theta", VR_THETA, "rad", "Roll angle"),
-        Variable::real_output("roll.omega", VR_OMEGA, "rad/s", "Roll rate"),
-        Variable::real_output("roll.alpha", VR_ALPHA, "rad/s2", "Roll acceleration"),
-    ];
+        D::output("roll.theta", 200, "rad", "Roll angle", |m, _| m.theta),
+        D::output("roll.omega", 201, "rad/s", "Roll rate", |m, _| m.omega),
+        D::output("roll.alpha", 202, "rad/s2", "Roll acceleration", |m, _| {
+            m.alpha
+        }),
+    ]
+}
+
+/// The model description of ShipRoll (defaults: a test rig with a 1.3 s natural period).
+pub fn model_info() -> ModelInfo {
+    let d = ShipRoll::default();
+    let v = Table::new(declarations()).variables(&d);
     let unit = |name, kg, m, s, rad| Unit {
         name,
         kg,
@@ -120,7 +141,16 @@ pub fn model_info() -> ModelInfo {
 }
 
 pub fn create() -> Box<dyn CoSimModel> {
-    Box::new(ShipRoll::default())
+    Box::new(ShipRollModel {
+        table: Table::new(declarations()),
+        ship: ShipRoll::default(),
+    })
+}
+
+/// The exported model: the ship and its variables.
+struct ShipRollModel {
+    table: Table<ShipRoll>,
+    ship: ShipRoll,
 }
 
 #[derive(Clone, Debug)]
@@ -172,37 +202,14 @@ impl ShipRoll {
     }
 }
 
-impl CoSimModel for ShipRoll {
+impl CoSimModel for ShipRollModel {
     fn get_real(&self, vr: u32) -> f64 {
-        match vr {
-            VR_INERTIA => self.inertia,
-            VR_ADDED_INERTIA => self.added_inertia,
-            VR_DAMPING => self.damping,
-            VR_RESTORING => self.restoring,
-            VR_WAVE_MOMENT => self.wave_moment,
-            VR_WAVE_PERIOD => self.wave_period,
-            VR_THETA0 => self.theta0,
-            VR_TANK_MOMENT => self.tank_moment,
-            VR_THETA => self.theta,
-            VR_OMEGA => self.omega,
-            VR_ALPHA => self.alpha,
-            _ => 0.0,
-        }
+        self.table.get_real(&self.ship, vr)
     }
 
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
-        match vr {
-            VR_INERTIA => self.inertia = value,
-            VR_ADDED_INERTIA => self.added_inertia = value,
-            VR_DAMPING => self.damping = value,
-            VR_RESTORING => self.restoring = value,
-            VR_WAVE_MOMENT => self.wave_moment = value,
-            VR_WAVE_PERIOD => self.wave_period = value,
-            VR_THETA0 => self.theta0 = value,
-            VR_TANK_MOMENT => self.tank_moment = value,
-            _ => return Err(format!("value reference {vr} cannot be set")),
-        }
-        Ok(())
+        let (set, k) = self.table.real_setter(vr)?;
+        set(&mut self.ship, k, value)
     }
 
     fn get_integer(&self, _vr: u32) -> i32 {
@@ -210,7 +217,7 @@ impl CoSimModel for ShipRoll {
     }
 
     fn set_integer(&mut self, vr: u32, _value: i32) -> Result<(), String> {
-        Err(format!("value reference {vr} cannot be set"))
+        self.table.integer_setter(vr).map(|_| ())
     }
 
     fn get_boolean(&self, _vr: u32) -> bool {
@@ -223,6 +230,24 @@ impl CoSimModel for ShipRoll {
     }
 
     fn initialize(&mut self, start_time: f64) -> Result<Vec<LogMessage>, String> {
+        self.ship.initialize(start_time)
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> Result<Vec<LogMessage>, String> {
+        self.ship.do_step(t, h)
+    }
+
+    fn save_state(&self) -> Vec<u8> {
+        self.ship.save_state()
+    }
+
+    fn load_state(&mut self, bytes: &[u8]) -> Result<(), String> {
+        self.ship.load_state(bytes)
+    }
+}
+
+impl ShipRoll {
+    pub fn initialize(&mut self, start_time: f64) -> Result<Vec<LogMessage>, String> {
         let check = |name: &str, v: f64, ok: bool| {
             if ok {
                 Ok(())
@@ -257,7 +282,7 @@ impl CoSimModel for ShipRoll {
         Ok(Vec::new())
     }
 
-    fn do_step(&mut self, t: f64, h: f64) -> Result<Vec<LogMessage>, String> {
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<Vec<LogMessage>, String> {
         let n = (h / MAX_DT).ceil().max(1.0) as usize;
         let dt = h / n as f64;
         let (mut th, mut om) = (self.theta, self.omega);
@@ -283,7 +308,7 @@ impl CoSimModel for ShipRoll {
         Ok(Vec::new())
     }
 
-    fn save_state(&self) -> Vec<u8> {
+    pub fn save_state(&self) -> Vec<u8> {
         [
             self.tank_moment,
             self.theta,
@@ -296,7 +321,7 @@ impl CoSimModel for ShipRoll {
         .collect()
     }
 
-    fn load_state(&mut self, bytes: &[u8]) -> Result<(), String> {
+    pub fn load_state(&mut self, bytes: &[u8]) -> Result<(), String> {
         if bytes.len() != 40 {
             return Err(format!("ShipRoll state has 40 bytes, got {}", bytes.len()));
         }
@@ -348,7 +373,7 @@ mod tests {
             ..Default::default()
         };
         m.initialize(0.0).unwrap();
-        m.set_real(VR_TANK_MOMENT, 10.0).unwrap();
+        m.tank_moment = 10.0;
         for k in 0..2000 {
             m.do_step(k as f64 * 0.01, 0.01).unwrap();
         }

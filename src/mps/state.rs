@@ -6,8 +6,8 @@ use super::Vec2;
 use super::kinematics::{TankKinematics, TankPose};
 use super::pressure::reuse::{FrozenMultigrid, Source};
 use super::solver::{AdvanceReport, Solver};
+use crate::state_bytes::{Reader, StateError, Writer};
 use sprs::CsMat;
-use std::fmt;
 
 const MAGIC: &[u8; 8] = b"MPSTANK1";
 /// 2: the kept multigrid hierarchy's source matrix and counters follow the report.
@@ -15,200 +15,107 @@ const MAGIC: &[u8; 8] = b"MPSTANK1";
 /// 4: the report counts the wall guard's contacts.
 const VERSION: u32 = 4;
 
-/// Why bytes could not be restored.
-#[derive(Clone, Debug, PartialEq)]
-pub struct StateError(pub String);
-
-impl fmt::Display for StateError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "cannot restore solver state: {}", self.0)
-    }
+fn write_vecs(w: &mut Writer, v: &[Vec2]) {
+    w.u64(v.len() as u64);
+    v.iter().for_each(|x| {
+        w.f64(x.x);
+        w.f64(x.y)
+    });
 }
 
-impl std::error::Error for StateError {}
-
-#[derive(Default)]
-struct Writer(Vec<u8>);
-
-impl Writer {
-    fn f64(&mut self, v: f64) {
-        self.0.extend_from_slice(&v.to_le_bytes());
-    }
-    fn u64(&mut self, v: u64) {
-        self.0.extend_from_slice(&v.to_le_bytes());
-    }
-    fn f64s(&mut self, v: &[f64]) {
-        self.u64(v.len() as u64);
-        v.iter().for_each(|x| self.f64(*x));
-    }
-    fn u32s(&mut self, v: &[u32]) {
-        self.u64(v.len() as u64);
-        v.iter()
-            .for_each(|x| self.0.extend_from_slice(&x.to_le_bytes()));
-    }
-    fn usizes(&mut self, v: &[usize]) {
-        self.u64(v.len() as u64);
-        v.iter().for_each(|x| self.u64(*x as u64));
-    }
-    fn multigrid(&mut self, m: Option<&FrozenMultigrid>) {
-        let Some(m) = m else {
-            self.u64(0);
-            return;
-        };
-        self.u64(1);
-        self.u64(m.uses as u64);
-        self.u64(m.first_iterations as u64);
-        self.u64(m.last_iterations as u64);
-        let src = m.source();
-        self.u64(src.n_pressure as u64);
-        self.u32s(&src.particle_of);
-        let a = &src.matrix;
-        self.usizes(a.indptr().raw_storage());
-        self.usizes(a.indices());
-        self.f64s(a.data());
-    }
-    fn vecs(&mut self, v: &[Vec2]) {
-        self.u64(v.len() as u64);
-        v.iter().for_each(|x| {
-            self.f64(x.x);
-            self.f64(x.y)
-        });
-    }
-    fn pose(&mut self, p: &TankPose) {
-        self.f64(p.x);
-        self.f64(p.z);
-        self.f64(p.theta);
-    }
+fn write_pose(w: &mut Writer, p: &TankPose) {
+    w.f64(p.x);
+    w.f64(p.z);
+    w.f64(p.theta);
 }
 
-struct Reader<'a> {
-    bytes: &'a [u8],
-    at: usize,
+fn write_multigrid(w: &mut Writer, m: Option<&FrozenMultigrid>) {
+    let Some(m) = m else {
+        w.u64(0);
+        return;
+    };
+    w.u64(1);
+    w.u64(m.uses as u64);
+    w.u64(m.first_iterations as u64);
+    w.u64(m.last_iterations as u64);
+    let src = m.source();
+    w.u64(src.n_pressure as u64);
+    w.u32s(&src.particle_of);
+    let a = &src.matrix;
+    w.usizes(a.indptr().raw_storage());
+    w.usizes(a.indices());
+    w.f64s(a.data());
 }
 
-impl Reader<'_> {
-    fn take(&mut self, n: usize) -> Result<&[u8], StateError> {
-        let end = self.at.checked_add(n).filter(|e| *e <= self.bytes.len());
-        let end = end.ok_or_else(|| StateError("truncated data".into()))?;
-        let s = &self.bytes[self.at..end];
-        self.at = end;
-        Ok(s)
+fn read_vecs(r: &mut Reader, expected: usize, what: &str) -> Result<Vec<Vec2>, StateError> {
+    let n = r.len(expected, what)?;
+    (0..n).map(|_| Ok(Vec2::new(r.f64()?, r.f64()?))).collect()
+}
+
+fn read_pose(r: &mut Reader) -> Result<TankPose, StateError> {
+    Ok(TankPose::new(r.f64()?, r.f64()?, r.f64()?))
+}
+
+fn read_multigrid(
+    r: &mut Reader,
+    n_pressure: usize,
+) -> Result<Option<FrozenMultigrid>, StateError> {
+    if r.u64()? == 0 {
+        return Ok(None);
     }
-    fn f64(&mut self) -> Result<f64, StateError> {
-        let b = self.take(8)?;
-        Ok(f64::from_le_bytes(
-            b.try_into().map_err(|_| StateError("bad f64".into()))?,
-        ))
+    let bad = |what: &str| StateError(format!("multigrid {what}"));
+    let uses = u32::try_from(r.u64()?).map_err(|_| bad("use count"))?;
+    let first = r.u64()? as usize;
+    let last = r.u64()? as usize;
+    if r.u64()? as usize != n_pressure {
+        return Err(bad("belongs to another particle count"));
     }
-    fn u64(&mut self) -> Result<u64, StateError> {
-        let b = self.take(8)?;
-        Ok(u64::from_le_bytes(
-            b.try_into().map_err(|_| StateError("bad u64".into()))?,
-        ))
-    }
-    fn u32(&mut self) -> Result<u32, StateError> {
-        let b = self.take(4)?;
-        Ok(u32::from_le_bytes(
-            b.try_into().map_err(|_| StateError("bad u32".into()))?,
-        ))
-    }
-    /// A length-prefixed run of 8-byte values, its length bounded by the bytes left.
-    fn eight_byte_values<T>(
-        &mut self,
-        what: &str,
-        mut read: impl FnMut(&mut Self) -> Result<T, StateError>,
-    ) -> Result<Vec<T>, StateError> {
-        let rest = self.bytes.len() - self.at;
-        let count = self.len_at_most(rest / 8, what)?;
-        (0..count).map(|_| read(self)).collect()
-    }
-    fn len(&mut self, expected: usize, what: &str) -> Result<usize, StateError> {
-        let n = self.u64()? as usize;
-        if n != expected {
-            return Err(StateError(format!(
-                "{what}: {n} entries, this scene has {expected}"
-            )));
-        }
-        Ok(n)
-    }
-    fn f64s(&mut self, expected: usize, what: &str) -> Result<Vec<f64>, StateError> {
-        let n = self.len(expected, what)?;
-        (0..n).map(|_| self.f64()).collect()
-    }
-    /// A length prefix that must not exceed `max` (guards allocations against bad bytes).
-    fn len_at_most(&mut self, max: usize, what: &str) -> Result<usize, StateError> {
-        let n = self.u64()? as usize;
-        if n > max {
-            return Err(StateError(format!("{what}: {n} entries, at most {max}")));
-        }
-        Ok(n)
-    }
-    fn multigrid(&mut self, n_pressure: usize) -> Result<Option<FrozenMultigrid>, StateError> {
-        if self.u64()? == 0 {
-            return Ok(None);
-        }
-        let bad = |what: &str| StateError(format!("multigrid {what}"));
-        let uses = u32::try_from(self.u64()?).map_err(|_| bad("use count"))?;
-        let first = self.u64()? as usize;
-        let last = self.u64()? as usize;
-        if self.u64()? as usize != n_pressure {
-            return Err(bad("belongs to another particle count"));
-        }
-        let n = self.len_at_most(n_pressure, "multigrid unknowns")?;
-        let particle_of = (0..n)
-            .map(|_| {
-                let i = self.u32()?;
-                if i as usize >= n_pressure {
-                    return Err(bad("particle index out of range"));
-                }
-                Ok(i)
-            })
-            .collect::<Result<Vec<u32>, StateError>>()?;
-        let index = |r: &mut Self| Ok(r.u64()? as usize);
-        let indptr = self.eight_byte_values("multigrid row pointers", index)?;
-        let indices = self.eight_byte_values("multigrid columns", index)?;
-        let data = self.eight_byte_values("multigrid values", Self::f64)?;
-        let matrix = CsMat::try_new((n, n), indptr, indices, data)
-            .map_err(|e| StateError(format!("multigrid matrix: {}", e.3)))?;
-        let source = Source {
-            matrix,
-            particle_of,
-            n_pressure,
-        };
-        Ok(Some(FrozenMultigrid::from_source(
-            source, uses, first, last,
-        )))
-    }
-    /// Particle ids: fluid ids a permutation of 0..n_fluid, boundary ids their own index.
-    fn ids(&mut self, n: usize, n_fluid: usize) -> Result<Vec<u32>, StateError> {
-        self.len(n, "particle ids")?;
-        let mut seen = vec![false; n_fluid];
-        (0..n)
-            .map(|k| {
-                let id = self.u32()?;
-                let fine = if k < n_fluid {
-                    (id as usize) < n_fluid && !std::mem::replace(&mut seen[id as usize], true)
-                } else {
-                    id as usize == k
-                };
-                if !fine {
-                    return Err(StateError(format!(
-                        "particle ids: {id} at {k} is not a permutation"
-                    )));
-                }
-                Ok(id)
-            })
-            .collect()
-    }
-    fn vecs(&mut self, expected: usize, what: &str) -> Result<Vec<Vec2>, StateError> {
-        let n = self.len(expected, what)?;
-        (0..n)
-            .map(|_| Ok(Vec2::new(self.f64()?, self.f64()?)))
-            .collect()
-    }
-    fn pose(&mut self) -> Result<TankPose, StateError> {
-        Ok(TankPose::new(self.f64()?, self.f64()?, self.f64()?))
-    }
+    let n = r.len_at_most(n_pressure, "multigrid unknowns")?;
+    let particle_of = (0..n)
+        .map(|_| {
+            let i = r.u32()?;
+            if i as usize >= n_pressure {
+                return Err(bad("particle index out of range"));
+            }
+            Ok(i)
+        })
+        .collect::<Result<Vec<u32>, StateError>>()?;
+    let index = |r: &mut Reader| Ok(r.u64()? as usize);
+    let indptr = r.eight_byte_values("multigrid row pointers", index)?;
+    let indices = r.eight_byte_values("multigrid columns", index)?;
+    let data = r.eight_byte_values("multigrid values", Reader::f64)?;
+    let matrix = CsMat::try_new((n, n), indptr, indices, data)
+        .map_err(|e| StateError(format!("multigrid matrix: {}", e.3)))?;
+    let source = Source {
+        matrix,
+        particle_of,
+        n_pressure,
+    };
+    Ok(Some(FrozenMultigrid::from_source(
+        source, uses, first, last,
+    )))
+}
+
+/// Particle ids: fluid ids a permutation of 0..n_fluid, boundary ids their own index.
+fn read_ids(r: &mut Reader, n: usize, n_fluid: usize) -> Result<Vec<u32>, StateError> {
+    r.len(n, "particle ids")?;
+    let mut seen = vec![false; n_fluid];
+    (0..n)
+        .map(|k| {
+            let id = r.u32()?;
+            let fine = if k < n_fluid {
+                (id as usize) < n_fluid && !std::mem::replace(&mut seen[id as usize], true)
+            } else {
+                id as usize == k
+            };
+            if !fine {
+                return Err(StateError(format!(
+                    "particle ids: {id} at {k} is not a permutation"
+                )));
+            }
+            Ok(id)
+        })
+        .collect()
 }
 
 /// Numbers that identify a scene: a state only restores into a solver built from the same one.
@@ -237,8 +144,8 @@ impl Solver {
     /// Serialises the complete mutable state.
     pub fn to_bytes(&self) -> Vec<u8> {
         let mut w = Writer::default();
-        w.0.extend_from_slice(MAGIC);
-        w.0.extend_from_slice(&VERSION.to_le_bytes());
+        w.bytes(MAGIC);
+        w.u32(VERSION);
         w.f64s(&fingerprint(self));
         w.f64(self.time);
         w.u64(self.substeps_total);
@@ -247,11 +154,11 @@ impl Solver {
             &self.kinematics.velocity,
             &self.kinematics.acceleration,
         ] {
-            w.pose(pose);
+            write_pose(&mut w, pose);
         }
         let p = &self.particles;
-        w.vecs(&p.position);
-        w.vecs(&p.velocity);
+        write_vecs(&mut w, &p.position);
+        write_vecs(&mut w, &p.velocity);
         w.f64s(&p.pressure);
         w.u32s(&p.id);
         w.f64s(&self.density_number);
@@ -269,22 +176,18 @@ impl Solver {
         w.f64(l.moment);
         w.f64s(&l.sensor_max);
         w.f64s(&l.sensor_mean);
-        w.multigrid(self.ppe_multigrid.as_ref());
-        w.0
+        write_multigrid(&mut w, self.ppe_multigrid.as_ref());
+        w.into_bytes()
     }
 
     /// Restores a state written by [`Solver::to_bytes`] for the same scene. On error nothing
     /// changes.
     pub fn restore_bytes(&mut self, bytes: &[u8]) -> Result<(), StateError> {
-        let mut r = Reader { bytes, at: 0 };
+        let mut r = Reader::new(bytes);
         if r.take(8)? != MAGIC {
             return Err(StateError("not an mps-tank state".into()));
         }
-        let version = u32::from_le_bytes(
-            r.take(4)?
-                .try_into()
-                .map_err(|_| StateError("version".into()))?,
-        );
+        let version = r.u32()?;
         if version != VERSION {
             return Err(StateError(format!(
                 "state version {version}, expected {VERSION}"
@@ -302,15 +205,15 @@ impl Solver {
         let time = r.f64()?;
         let substeps_total = r.u64()?;
         let kinematics = TankKinematics {
-            pose: r.pose()?,
-            velocity: r.pose()?,
-            acceleration: r.pose()?,
+            pose: read_pose(&mut r)?,
+            velocity: read_pose(&mut r)?,
+            acceleration: read_pose(&mut r)?,
         };
         let n = self.particles.len();
-        let position = r.vecs(n, "positions")?;
-        let velocity = r.vecs(n, "velocities")?;
+        let position = read_vecs(&mut r, n, "positions")?;
+        let velocity = read_vecs(&mut r, n, "velocities")?;
         let pressure = r.f64s(n, "pressures")?;
-        let id = r.ids(n, self.particles.n_fluid)?;
+        let id = read_ids(&mut r, n, self.particles.n_fluid)?;
         let density_number = r.f64s(self.density_number.len(), "number densities")?;
         let ns = self.sensors.len();
         let mut last = AdvanceReport {
@@ -328,10 +231,8 @@ impl Solver {
         };
         last.sensor_max = r.f64s(ns, "sensor maxima")?;
         last.sensor_mean = r.f64s(ns, "sensor means")?;
-        let multigrid = r.multigrid(self.density_number.len())?;
-        if r.at != bytes.len() {
-            return Err(StateError("trailing bytes".into()));
-        }
+        let multigrid = read_multigrid(&mut r, self.density_number.len())?;
+        r.finish()?;
         self.time = time;
         self.substeps_total = substeps_total;
         self.kinematics = kinematics;
