@@ -5,9 +5,9 @@ thread, then per impact the ensemble's mean, sd and range next to the experiment
 tables: a finished member is not run again), and with --figure a plot of every member's peaks
 against the experiment's scatter.
 
-    .venv/bin/python scripts/spheric10.py --members 8 --spacing 0.00465   (h / 20, the impact setting)
+    .venv/bin/python scripts/spheric10.py --members 8 --spacing 0.00465   (h / 20, the impact scheme)
     .venv/bin/python scripts/spheric10.py --members 16 --spacing 0.006643 0.00465 \
-        --variant improved+radius-2.4+pair-collision+sound-speed-8 --figure docs/spheric10.png
+        --variant impact --figure docs/spheric10.png
 """
 import argparse
 import csv
@@ -16,7 +16,7 @@ import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-# The impact setting at SPHERIC 10's 8 m/s (SchemeOptions::impact; docs/validation.md#the-impact-setting).
+# The impact scheme (solver.scheme = impact; docs/validation.md#impact-pressures).
 IMPACT_SETTING = "impact"
 ROOT = os.path.abspath(os.path.join(HERE, ".."))
 sys.path.insert(0, HERE)
@@ -121,7 +121,7 @@ def main():
     ap.add_argument("--spacing", type=float, nargs="+", default=[DEPTH / 20],
                     help="one ensemble per spacing [m]")
     ap.add_argument("--variant", default=IMPACT_SETTING,
-                    help=f"an mps-study variant (default {IMPACT_SETTING}, the impact setting)")
+                    help=f"an mps-study variant (default {IMPACT_SETTING}, the impact scheme)")
     ap.add_argument("--figure", help="write the peaks against the experiment to this PNG (and .csv)")
     ap.add_argument("--scheduler")
     a = ap.parse_args()

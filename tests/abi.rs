@@ -412,7 +412,7 @@ fn sway_at_step(
 
 /// The default, smooth scheme: the 2.6 l0 kernel and the pair collision with the density
 /// feedback's time constant, without which its 1 ms and 10 ms runs take different feedbacks
-/// (3.67 % apart; docs/validation.md#a-density-feedback-with-a-fixed-time-constant).
+/// (3.67 % apart; docs/validation.md#the-smooth-scheme).
 #[test]
 fn one_and_ten_millisecond_steps_give_the_same_pressures() {
     steps_agree("default (smooth)", &[]);

@@ -16,6 +16,18 @@ pub enum State {
     Error,
 }
 
+impl State {
+    /// Every state, in the order of its code.
+    const ALL: [State; 6] = [
+        State::Instantiated,
+        State::InitializationMode,
+        State::StepComplete,
+        State::StepFailed,
+        State::Terminated,
+        State::Error,
+    ];
+}
+
 /// Calls and the states that allow them.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Call {
@@ -117,17 +129,7 @@ fn state_code(s: State) -> u8 {
 }
 
 fn state_from_code(c: u8) -> Option<State> {
-    use State::*;
-    [
-        Instantiated,
-        InitializationMode,
-        StepComplete,
-        StepFailed,
-        Terminated,
-        Error,
-    ]
-    .get(c as usize)
-    .copied()
+    State::ALL.get(c as usize).copied()
 }
 
 /// One instance.

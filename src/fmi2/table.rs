@@ -183,6 +183,50 @@ impl<M> Declared<M> {
     }
 }
 
+/// A type of variable values, and how its accessors are found.
+pub trait Value: Copy + Default {
+    const TYPE: VarType;
+    fn getter<M>(access: &Access<M>) -> Option<Getter<M, Self>>;
+    fn setter<M>(access: &Access<M>) -> Option<Setter<M, Self>>;
+}
+
+/// `Value` for a type whose variables are read and written through `Access::$variant`.
+macro_rules! settable_value {
+    ($t:ty, $variant:ident) => {
+        impl Value for $t {
+            const TYPE: VarType = VarType::$variant;
+            fn getter<M>(access: &Access<M>) -> Option<Getter<M, Self>> {
+                match access {
+                    Access::$variant(get, _) => Some(*get),
+                    _ => None,
+                }
+            }
+            fn setter<M>(access: &Access<M>) -> Option<Setter<M, Self>> {
+                match access {
+                    Access::$variant(_, set) => *set,
+                    _ => None,
+                }
+            }
+        }
+    };
+}
+
+settable_value!(f64, Real);
+settable_value!(i32, Integer);
+
+impl Value for bool {
+    const TYPE: VarType = VarType::Boolean;
+    fn getter<M>(access: &Access<M>) -> Option<Getter<M, Self>> {
+        match access {
+            Access::Boolean(get) => Some(*get),
+            _ => None,
+        }
+    }
+    fn setter<M>(_: &Access<M>) -> Option<Setter<M, Self>> {
+        None
+    }
+}
+
 /// A model's declared variables and, per type, which declaration and index each value
 /// reference belongs to (a master reads and writes values every step).
 pub struct Table<M> {
@@ -248,70 +292,19 @@ impl<M> Table<M> {
         self.find(var_type, vr).map(|(d, k)| d.name_of(k))
     }
 
-    pub fn get_real(&self, model: &M, vr: u32) -> f64 {
-        match self.find(VarType::Real, vr) {
-            Some((
-                Declared {
-                    access: Access::Real(get, _),
-                    ..
-                },
-                k,
-            )) => get(model, k),
-            _ => 0.0,
-        }
+    /// The value of a variable of type `T` (its zero where there is none).
+    pub fn get<T: Value>(&self, model: &M, vr: u32) -> T {
+        self.find(T::TYPE, vr)
+            .and_then(|(d, k)| T::getter(&d.access).map(|get| get(model, k)))
+            .unwrap_or_default()
     }
 
-    pub fn get_integer(&self, model: &M, vr: u32) -> i32 {
-        match self.find(VarType::Integer, vr) {
-            Some((
-                Declared {
-                    access: Access::Integer(get, _),
-                    ..
-                },
-                k,
-            )) => get(model, k),
-            _ => 0,
-        }
-    }
-
-    pub fn get_boolean(&self, model: &M, vr: u32) -> bool {
-        match self.find(VarType::Boolean, vr) {
-            Some((
-                Declared {
-                    access: Access::Boolean(get),
-                    ..
-                },
-                k,
-            )) => get(model, k),
-            _ => false,
-        }
-    }
-
-    /// The setter of a Real variable and its index, or why it cannot be set.
-    pub fn real_setter(&self, vr: u32) -> Result<(Setter<M, f64>, usize), String> {
-        match self.find(VarType::Real, vr) {
-            Some((
-                Declared {
-                    access: Access::Real(_, Some(set)),
-                    ..
-                },
-                k,
-            )) => Ok((*set, k)),
-            other => Err(not_settable(other.map(|(d, k)| d.name_of(k)), vr)),
-        }
-    }
-
-    /// The setter of an Integer variable and its index, or why it cannot be set.
-    pub fn integer_setter(&self, vr: u32) -> Result<(Setter<M, i32>, usize), String> {
-        match self.find(VarType::Integer, vr) {
-            Some((
-                Declared {
-                    access: Access::Integer(_, Some(set)),
-                    ..
-                },
-                k,
-            )) => Ok((*set, k)),
-            other => Err(not_settable(other.map(|(d, k)| d.name_of(k)), vr)),
+    /// The setter of a variable of type `T` and its index, or why it cannot be set.
+    pub fn setter<T: Value>(&self, vr: u32) -> Result<(Setter<M, T>, usize), String> {
+        let found = self.find(T::TYPE, vr);
+        match found.and_then(|(d, k)| T::setter(&d.access).map(|set| (set, k))) {
+            Some(s) => Ok(s),
+            None => Err(not_settable(found.map(|(d, k)| d.name_of(k)), vr)),
         }
     }
 
@@ -429,22 +422,25 @@ mod tests {
     fn get_and_set_reach_the_declared_field_and_name_it_in_errors() {
         let t = table();
         let mut m = Toy::default();
-        let (set, k) = t.real_setter(12).unwrap();
+        let (set, k) = t.setter::<f64>(12).unwrap();
         set(&mut m, k, 0.7).unwrap();
         assert_eq!(m.probes, [0.0, 0.7, 0.0]);
-        assert_eq!(t.get_real(&m, 12), 0.7);
-        assert_eq!(t.get_real(&m, 101), 1.4);
-        assert_eq!(t.real_setter(101).unwrap_err(), "probe[2].p cannot be set");
+        assert_eq!(t.get::<f64>(&m, 12), 0.7);
+        assert_eq!(t.get::<f64>(&m, 101), 1.4);
         assert_eq!(
-            t.real_setter(11).unwrap_err(),
+            t.setter::<f64>(101).unwrap_err(),
+            "probe[2].p cannot be set"
+        );
+        assert_eq!(
+            t.setter::<f64>(11).unwrap_err(),
             "value reference 11 cannot be set"
         );
-        let (set, k) = t.integer_setter(1).unwrap();
+        let (set, k) = t.setter::<i32>(1).unwrap();
         assert_eq!(set(&mut m, k, 5).unwrap_err(), "mode must be 0 or 1");
         set(&mut m, k, 1).unwrap();
-        assert_eq!(t.get_integer(&m, 1), 1);
+        assert_eq!(t.get::<i32>(&m, 1), 1);
         assert_eq!(t.name(VarType::Real, 14).as_deref(), Some("probe[3].x"));
-        assert!(!t.get_boolean(&m, 1));
+        assert!(!t.get::<bool>(&m, 1));
     }
 
     #[test]

@@ -56,107 +56,7 @@ pub struct Variable {
     pub declared_type: Option<&'static str>,
 }
 
-impl Variable {
-    fn new(
-        name: impl Into<String>,
-        vr: u32,
-        var_type: VarType,
-        causality: Causality,
-        description: impl Into<String>,
-    ) -> Self {
-        Self {
-            name: name.into(),
-            value_reference: vr,
-            var_type,
-            causality,
-            description: description.into(),
-            unit: None,
-            start: None,
-            min: None,
-            max: None,
-            declared_type: None,
-        }
-    }
-
-    pub fn real_parameter(
-        name: impl Into<String>,
-        vr: u32,
-        unit: &'static str,
-        start: f64,
-        description: impl Into<String>,
-    ) -> Self {
-        Self {
-            unit: Some(unit),
-            start: Some(fmt_real(start)),
-            ..Self::new(name, vr, VarType::Real, Causality::Parameter, description)
-        }
-    }
-
-    pub fn real_input(
-        name: impl Into<String>,
-        vr: u32,
-        unit: &'static str,
-        description: impl Into<String>,
-    ) -> Self {
-        Self {
-            unit: Some(unit),
-            start: Some("0".into()),
-            ..Self::new(name, vr, VarType::Real, Causality::Input, description)
-        }
-    }
-
-    pub fn real_output(
-        name: impl Into<String>,
-        vr: u32,
-        unit: &'static str,
-        description: impl Into<String>,
-    ) -> Self {
-        Self {
-            unit: Some(unit),
-            ..Self::new(name, vr, VarType::Real, Causality::Output, description)
-        }
-    }
-
-    pub fn output(
-        name: impl Into<String>,
-        vr: u32,
-        var_type: VarType,
-        description: impl Into<String>,
-    ) -> Self {
-        Self::new(name, vr, var_type, Causality::Output, description)
-    }
-
-    pub fn integer_parameter(
-        name: impl Into<String>,
-        vr: u32,
-        start: i32,
-        description: impl Into<String>,
-    ) -> Self {
-        Self {
-            start: Some(start.to_string()),
-            ..Self::new(
-                name,
-                vr,
-                VarType::Integer,
-                Causality::Parameter,
-                description,
-            )
-        }
-    }
-
-    pub fn with_range(mut self, min: f64, max: f64) -> Self {
-        self.min = Some(min);
-        self.max = Some(max);
-        self
-    }
-
-    pub fn with_type(mut self, declared: &'static str) -> Self {
-        self.declared_type = Some(declared);
-        self
-    }
-}
-
-/// A unit: name and SI base-unit exponents (kg, m, s) with an optional factor.
+/// A unit: name and SI base-unit exponents (kg, m, s, rad).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Unit {
     pub name: &'static str,
@@ -164,6 +64,18 @@ pub struct Unit {
     pub m: i32,
     pub s: i32,
     pub rad: i32,
+}
+
+impl Unit {
+    pub const fn new(name: &'static str, kg: i32, m: i32, s: i32, rad: i32) -> Self {
+        Self {
+            name,
+            kg,
+            m,
+            s,
+            rad,
+        }
+    }
 }
 
 /// An enumeration type (name, items with values).

@@ -102,13 +102,7 @@ fn declarations() -> Vec<D> {
 pub fn model_info() -> ModelInfo {
     let d = ShipRoll::default();
     let v = Table::new(declarations()).variables(&d);
-    let unit = |name, kg, m, s, rad| Unit {
-        name,
-        kg,
-        m,
-        s,
-        rad,
-    };
+    let unit = Unit::new;
     ModelInfo {
         model_name: "ShipRoll",
         model_identifier: "ShipRoll",
@@ -204,11 +198,11 @@ impl ShipRoll {
 
 impl CoSimModel for ShipRollModel {
     fn get_real(&self, vr: u32) -> f64 {
-        self.table.get_real(&self.ship, vr)
+        self.table.get(&self.ship, vr)
     }
 
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
-        let (set, k) = self.table.real_setter(vr)?;
+        let (set, k) = self.table.setter(vr)?;
         set(&mut self.ship, k, value)
     }
 
@@ -217,7 +211,7 @@ impl CoSimModel for ShipRollModel {
     }
 
     fn set_integer(&mut self, vr: u32, _value: i32) -> Result<(), String> {
-        self.table.integer_setter(vr).map(|_| ())
+        self.table.setter::<i32>(vr).map(|_| ())
     }
 
     fn get_boolean(&self, _vr: u32) -> bool {

@@ -5,14 +5,14 @@
 //!
 //! Why: the pressure noise of smooth sloshing is the density feedback pushing back the
 //! number-density error that the particle motion keeps creating, and that error comes from
-//! pairs that close in below the lattice spacing (docs/validation.md). Stopping the approach
-//! of such pairs before they are closer removes the error at its source; the pressure field is
-//! left alone. On the lattice every pair is at l0 or farther, so the term is zero there, and a
-//! pair exchanges equal and opposite velocity changes, so momentum is conserved.
+//! pairs that close in below the lattice spacing (docs/validation.md#pressure-noise). Stopping
+//! the approach of such pairs before they are closer removes the error at its source; the
+//! pressure field is left alone. On the lattice every pair is at l0 or farther, so the term is
+//! zero there, and a pair exchanges equal and opposite velocity changes, so momentum is
+//! conserved.
 //!
 //! The published technique also pushes separating close pairs apart with a background
-//! pressure; in this semi-implicit scheme that term adds noise (measured: 28 % against 10 %
-//! without it), so it is left out.
+//! pressure; in this semi-implicit scheme that term adds noise, so it is left out.
 
 use super::Vec2;
 use super::neighbours::NeighbourList;

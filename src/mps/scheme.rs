@@ -393,9 +393,8 @@ pub mod collision {
 }
 
 /// Acceleration limit of the sub-step at the default Courant number, dt <= ACCELERATION_DT
-/// sqrt(l0 / a) with a = g plus the tank's acceleration. Measured on the calm tank: at
-/// 0.14 sqrt(l0/g) particles next to the walls start to climb and the pressure breaks into
-/// oscillation for both schemes; at 0.03 the tank stays calm for both (l0 = 0.01 m, 2 s).
+/// sqrt(l0 / a) with a = g plus the tank's acceleration: with much longer sub-steps particles
+/// next to the walls of a calm tank start to climb and the pressure breaks into oscillation.
 pub const ACCELERATION_DT: f64 = 0.03;
 
 /// The Courant number at which ACCELERATION_DT holds as is. The user's Courant number scales

@@ -44,8 +44,8 @@ impl Default for SolverSettings {
             scheme: SchemeOptions::smooth(),
             courant: 0.2,
             max_dt: 5e-3,
-            // The first sloshing period is sensitive to the PPE's residual: the six-burst
-            // ensemble gave -2.8 % at 1e-6 and -0.4 % at 3e-7 (improved scheme, l0 = 0.01 m).
+            // The first sloshing period is sensitive to the PPE's residual: a looser tolerance
+            // shortens it by per cents.
             ppe_tolerance: 3e-7,
             ppe_max_iterations: 3000,
             preconditioner: Preconditioner::Auto,
@@ -141,7 +141,7 @@ pub struct Solver {
     pub(crate) ppe_multigrid: Option<FrozenMultigrid>,
     /// The solver's own worker threads (not state: a clone shares them). Every parallel loop
     /// runs inside it, started from one of its workers: handing each loop from an outside
-    /// thread to a pool costs 20-150 us on a 2-core VM, more than most loops' work.
+    /// thread to a pool costs more than most loops' work.
     pub(crate) pool: Arc<rayon::ThreadPool>,
     /// Held for an advance, so clones that share the pool take turns: the PPE team
     /// (`pressure::team`) needs every worker of the pool at once.

@@ -337,11 +337,9 @@ impl TankMotion for ResonantBurst {
     }
 }
 
-/// Sway amplitudes of the resonant bursts of the sloshing-period ensemble \[m\]. At half these
-/// (4.4-5.4 mm) the wave, about one spacing high at l0 = 0.01 m, decayed into particle noise
-/// within the fit window and single runs scattered with a standard deviation of 1.7 % (-4.6 %
-/// to +0.6 %) against a 3 % limit; at these the runs scatter by 0.3 % (improved, l0 = 0.01 m),
-/// and bursts 1.5 times larger again gave the same period (-1.6 %, -2.0 %): still linear.
+/// Sway amplitudes of the resonant bursts of the sloshing-period ensemble \[m\]: waves several
+/// spacings high at l0 = 0.01 m, so that they do not decay into particle noise within the fit
+/// window, and still linear (bursts 1.5 times larger give the same period).
 pub const SLOSHING_BURST_AMPLITUDES: [f64; 6] = [0.0088, 0.0092, 0.0096, 0.0100, 0.0104, 0.0108];
 
 /// First-mode periods of a sloshing ensemble against linear theory.

@@ -25,13 +25,7 @@ pub const GUID: &str = "{6d3c1f0e-5b1a-4c7e-9a52-8f3e2b7d4a10}";
 /// The model description of MpsTank.
 pub fn model_info() -> ModelInfo {
     let tank = MpsTank::new();
-    let unit = |name, kg, m, s, rad| Unit {
-        name,
-        kg,
-        m,
-        s,
-        rad,
-    };
+    let unit = Unit::new;
     ModelInfo {
         model_name: "MpsTank",
         model_identifier: "MpsTank",
@@ -126,25 +120,25 @@ impl MpsTank {
 
 impl CoSimModel for MpsTank {
     fn get_real(&self, vr: u32) -> f64 {
-        self.table.get_real(self, vr)
+        self.table.get(self, vr)
     }
 
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
-        let (set, k) = self.table.real_setter(vr)?;
+        let (set, k) = self.table.setter(vr)?;
         set(self, k, value)
     }
 
     fn get_integer(&self, vr: u32) -> i32 {
-        self.table.get_integer(self, vr)
+        self.table.get(self, vr)
     }
 
     fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String> {
-        let (set, k) = self.table.integer_setter(vr)?;
+        let (set, k) = self.table.setter(vr)?;
         set(self, k, value)
     }
 
     fn get_boolean(&self, vr: u32) -> bool {
-        self.table.get_boolean(self, vr)
+        self.table.get(self, vr)
     }
 
     fn set_input_derivative(&mut self, vr: u32, order: i32, value: f64) -> Result<(), String> {

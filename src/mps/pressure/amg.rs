@@ -18,9 +18,7 @@
 //! The cycle runs in single precision (the set-up in double): a preconditioner only has to be
 //! a fixed SPD approximation of A^-1, the PCG around it stays in double and meets the same
 //! tolerance. Fewer bytes per entry matter where the cycle streams its matrices from beyond L2
-//! (the 0.01 m dam break's finest one is 3.2 MB in double, 2.1 MB now): one cycle there took
-//! 1.10-1.38 ms against 1.27-1.53 ms in double (best deciles of interleaved runs); at 0.02 m,
-//! where everything fits, the same time.
+//! (docs/performance.md).
 
 use super::csr::{Csr, sparse_dot};
 use super::team::{Gather, Member, SharedVec};
@@ -451,8 +449,7 @@ impl Amg {
 /// before the sweep. The backward hybrid sweep is still the adjoint of the forward one, so the
 /// V-cycle stays symmetric. A member sweeps a private copy of x (`view`: zeros forward, x
 /// backward) and then writes its rows of x, so the inner loop reads plain memory, not the
-/// shared atomics (measured at 0.02 m: a PCG iteration on two threads 330-370 us with the
-/// copy, 460-510 us reading x in place with a branch per entry).
+/// shared atomics, and has no branch per entry.
 fn gauss_seidel(
     m: &Member,
     a: &Matrix32,

@@ -1,8 +1,8 @@
 //! A compact CSR matrix (u32 columns) with the two kernels the multigrid set-up needs: transpose
 //! and sparse product (Gustavson 1978, one dense marker per task), and the row product both the
-//! cycle and the PCG use (`sparse_dot`). The generic `sprs` products allocate per row and cost as much as a whole PCG solve on
-//! the PPE; these run row blocks in parallel, each block in a fixed order, so results are
-//! deterministic whatever the thread count.
+//! cycle and the PCG use (`sparse_dot`). The generic `sprs` products allocate per row and cost
+//! as much as a whole PCG solve on the PPE; these run row blocks in parallel, each block in a
+//! fixed order, so results are deterministic whatever the thread count.
 
 use super::team::Gather;
 use rayon::prelude::*;
@@ -10,8 +10,8 @@ use sprs::CsMat;
 
 /// Rows of one parallel task.
 pub(crate) const BLOCK: usize = 512;
-/// Below this many stored entries everything runs on the calling thread (a rayon fork costs
-/// more than the arithmetic: 40k made the 0.02 m dam-break solve 20 % slower than 150k).
+/// Below this many stored entries everything runs on the calling thread: a rayon fork costs
+/// more than the arithmetic of a smaller product.
 pub(crate) const PARALLEL_MIN_NNZ: usize = 150_000;
 
 /// A stored column index.
@@ -34,9 +34,8 @@ impl ColumnIndex for usize {
 }
 
 /// sum_k v_k x[c_k] in four interleaved partial sums. One running sum is a chain of dependent
-/// additions (4 cycles each); four let the core overlap them. Measured on the dam-break PPE
-/// (best-decile times of 200 products): 34 against 45 us at 0.02 m, 100-117 against 136-142 us
-/// at 0.01 m. The order of the sums is fixed, so results are deterministic.
+/// additions (4 cycles each); four let the core overlap them. The order of the sums is fixed,
+/// so results are deterministic.
 #[inline]
 pub(crate) fn sparse_dot<I, T, X>(c: &[I], v: &[T], x: &X) -> T
 where

@@ -5,7 +5,7 @@
 //! little), incomplete Cholesky IC(0) (about 3x fewer iterations; its triangular solves are
 //! sequential) and smoothed-aggregation multigrid (another 5-10x fewer). The solver keeps a
 //! multigrid hierarchy across sub-steps (`super::reuse`), which makes it the cheapest at every
-//! size we measured. The sparse matrix-vector product runs in parallel, row by row
+//! size (docs/performance.md). The sparse matrix-vector product runs in parallel, row by row
 //! (deterministic); with the kept hierarchy the whole iteration does, on a team of the pool's
 //! workers ([`solve_team`]).
 
@@ -22,9 +22,8 @@ pub enum Preconditioner {
     IncompleteCholesky,
     /// Smoothed-aggregation algebraic multigrid, one V-cycle.
     Multigrid,
-    /// The default: multigrid, kept across sub-steps by the solver. Measured on the calm tank and
-    /// the dam break (300 to 21k pressure unknowns), it beats IC(0) at every size: 0.61 vs 0.82
-    /// ms a sub-step at 280 particles, 1.65 vs 2.69 at 900, 10.9 vs 17 at 5.6k (dam break).
+    /// The default: multigrid, kept across sub-steps by the solver; faster than IC(0) from a
+    /// few hundred to tens of thousands of unknowns (`scripts/bench`, docs/performance.md).
     Auto,
 }
 

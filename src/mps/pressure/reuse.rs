@@ -23,19 +23,15 @@ use super::{NOT_UNKNOWN, PressureSystem};
 use sprs::CsMat;
 use std::sync::Arc;
 
-/// Solves with one hierarchy at most (measured on the dam break: see `scripts/bench`).
+/// Solves with one hierarchy at most (chosen on the dam break, `scripts/bench`).
 pub const MAX_USES: u32 = 10;
 /// `solve_building_next` builds the next hierarchy during every BUILD_EVERY-th solve with one.
-/// A build costs about as much as a solve (4-5 ms at 0.02 m, 17 ms at 0.01 m on one core), and
-/// a solve that waits for it is bounded by it. Measured on the dam break (first 0.5 s at
-/// 0.02 m, 0.2 s at 0.01 m, sub-step ms, medians of interleaved runs on 2 cores): every solve
-/// 9.2 / 33.8 (8.8 / 9.1 PCG iterations), every 2nd 8.6 / 33.1, every 3rd 8.4 / 31.1 (9.4 /
-/// 9.6 iterations), every 4th 8.3 at 0.02 m (9.7 iterations).
+/// A build costs about as much as a solve, and a solve that waits for it is bounded by it;
+/// building more rarely saves builds but lets the hierarchy age (docs/performance.md).
 pub const BUILD_EVERY: u32 = 3;
 /// Fewest unknowns per member of a solve's team (`super::team`); smaller systems are solved
-/// on the calling thread. Chosen, not tuned: a member's pass over 1500 rows takes about 10 us
-/// against a barrier of about 0.5 us (the calm-tank tests, 300-900 unknowns, stay on one
-/// thread; the 0.02 m dam break, 5-6k, runs on two).
+/// on the calling thread: a member's pass over this many rows takes some twenty times a
+/// barrier.
 const TEAM_MIN_ROWS: usize = 1500;
 /// Rebuild once a solve needs more than GROWTH x the first solve's iterations + SLACK.
 const GROWTH: f64 = 1.5;

@@ -2,10 +2,9 @@
 //! at spin barriers (SPMD, as in MPI codes, on shared memory).
 //!
 //! Why not rayon's fork-join: a PCG iteration with a multigrid V-cycle is some thirty dependent
-//! passes over vectors of a few thousand entries, 10-20 us each at 0.02 m. A fork-join there
-//! costs about as much as the pass (the idle worker is asleep by then and has to be woken),
-//! which is why the solve ran on one core below 150k matrix entries. Team members are woken
-//! once per solve and then meet at a barrier that costs about 0.5 us.
+//! passes over vectors of a few thousand entries, each a few microseconds. A fork-join there
+//! costs about as much as the pass (the idle worker is asleep by then and has to be woken).
+//! Team members are woken once per solve and then meet at barriers that cost far less.
 //!
 //! Shared vectors are arrays of atomics accessed with relaxed ordering (plain loads and stores
 //! on x86-64 and AArch64); the barrier's acquire/release orders them. So the code is safe Rust,
@@ -20,10 +19,8 @@ use std::ops::Range;
 use std::sync::atomic::{AtomicBool, AtomicU32, AtomicU64, AtomicUsize, Ordering};
 
 /// Spins (about 10 us) before a waiting member starts yielding its core, so that a team that
-/// shares its cores with other work does not starve the member it waits for. Measured at
-/// 0.02 m on 2 cores (solve ms per sub-step): alone 3.5 with 200 or 2000; with 4 threads on the
-/// 2 cores 4.4 against 7.4; two instances side by side 5.0 against 8.0 (the solve on one thread
-/// took 4.7-5.1 there).
+/// shares its cores with other work (more threads than cores, instances side by side) does not
+/// starve the member it waits for (docs/performance.md#several-instances).
 const SPINS_BEFORE_YIELD: u32 = 200;
 
 /// A reusable barrier for the team's members; poisoned when a member panics, so the others
