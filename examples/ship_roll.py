@@ -44,7 +44,7 @@ def couple(stop=20.0, step=0.01, wave_period=1.3, depth=0.1, spacing=0.02, wave_
     if wave_moment is not None:
         ship_start["wave.moment_amplitude"] = wave_moment
     ship, sv = open_slave("ShipRoll", ship_start, fmu_dir)
-    tank_start = {"fluid.depth": depth, "particle.spacing": spacing, "pivot.x": 0.5, "pivot.z": 0.0,
+    tank_start = {"fluid.depth": depth, "particle.spacing": spacing, "pivot.x_from_centre": 0.0, "pivot.z": 0.0,
                   **(tank or {})}
     tank = None
     if depth > 0:

@@ -87,10 +87,10 @@
     <ScalarVariable name="gravity" valueReference="8" description="Gravitational acceleration, along inertial -z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="9.81"/>
     </ScalarVariable>
-    <ScalarVariable name="pivot.x" valueReference="9" description="Rotation pivot, tank frame x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.5"/>
+    <ScalarVariable name="pivot.x_from_centre" valueReference="22" description="Rotation pivot&apos;s distance from the tank&apos;s centre line along x (0: centred)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pivot.z" valueReference="10" description="Rotation pivot, tank frame z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pivot.z" valueReference="10" description="Rotation pivot&apos;s height above the tank bottom (negative: below it, as a ship&apos;s roll axis)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="particle.spacing" valueReference="11" description="Initial particle spacing l0" causality="parameter" variability="fixed" initial="exact">
@@ -126,53 +126,53 @@
     <ScalarVariable name="linear.damping" valueReference="17" description="Modal damping ratio of the linear model; negative: the laminar boundary-layer estimate for this tank (Keulegan 1959), walls and bottom" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-1"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor[1].x" valueReference="100" description="Sensor position on a wall, tank frame x (until set: the default for this tank, README)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="sensor[1].x" valueReference="100" description="Sensor position on a wall, tank frame x (-1: its default place for this tank, README)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor[2].x" valueReference="102" description="Sensor position on a wall, tank frame x (until set: the default for this tank, README)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="sensor[2].x" valueReference="102" description="Sensor position on a wall, tank frame x (-1: its default place for this tank, README)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor[3].x" valueReference="104" description="Sensor position on a wall, tank frame x (until set: the default for this tank, README)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="sensor[3].x" valueReference="104" description="Sensor position on a wall, tank frame x (-1: its default place for this tank, README)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor[4].x" valueReference="106" description="Sensor position on a wall, tank frame x (until set: the default for this tank, README)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="sensor[4].x" valueReference="106" description="Sensor position on a wall, tank frame x (-1: its default place for this tank, README)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor[5].x" valueReference="108" description="Sensor position on a wall, tank frame x (until set: the default for this tank, README)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1"/>
+    <ScalarVariable name="sensor[5].x" valueReference="108" description="Sensor position on a wall, tank frame x (-1: its default place for this tank, README)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor[6].x" valueReference="110" description="Sensor position on a wall, tank frame x (until set: the default for this tank, README)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1"/>
+    <ScalarVariable name="sensor[6].x" valueReference="110" description="Sensor position on a wall, tank frame x (-1: its default place for this tank, README)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor[7].x" valueReference="112" description="Sensor position on a wall, tank frame x (until set: the default for this tank, README)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1"/>
+    <ScalarVariable name="sensor[7].x" valueReference="112" description="Sensor position on a wall, tank frame x (-1: its default place for this tank, README)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor[8].x" valueReference="114" description="Sensor position on a wall, tank frame x (until set: the default for this tank, README)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1"/>
+    <ScalarVariable name="sensor[8].x" valueReference="114" description="Sensor position on a wall, tank frame x (-1: its default place for this tank, README)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor[1].z" valueReference="101" description="Sensor position on a wall, tank frame z (until set: the default for this tank, README)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.049999999999999996"/>
+    <ScalarVariable name="sensor[1].z" valueReference="101" description="Sensor position on a wall, tank frame z (-1: its default place for this tank, README)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor[2].z" valueReference="103" description="Sensor position on a wall, tank frame z (until set: the default for this tank, README)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.15"/>
+    <ScalarVariable name="sensor[2].z" valueReference="103" description="Sensor position on a wall, tank frame z (-1: its default place for this tank, README)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor[3].z" valueReference="105" description="Sensor position on a wall, tank frame z (until set: the default for this tank, README)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.25"/>
+    <ScalarVariable name="sensor[3].z" valueReference="105" description="Sensor position on a wall, tank frame z (-1: its default place for this tank, README)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor[4].z" valueReference="107" description="Sensor position on a wall, tank frame z (until set: the default for this tank, README)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.44999999999999996"/>
+    <ScalarVariable name="sensor[4].z" valueReference="107" description="Sensor position on a wall, tank frame z (-1: its default place for this tank, README)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor[5].z" valueReference="109" description="Sensor position on a wall, tank frame z (until set: the default for this tank, README)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.049999999999999996"/>
+    <ScalarVariable name="sensor[5].z" valueReference="109" description="Sensor position on a wall, tank frame z (-1: its default place for this tank, README)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor[6].z" valueReference="111" description="Sensor position on a wall, tank frame z (until set: the default for this tank, README)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.15"/>
+    <ScalarVariable name="sensor[6].z" valueReference="111" description="Sensor position on a wall, tank frame z (-1: its default place for this tank, README)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor[7].z" valueReference="113" description="Sensor position on a wall, tank frame z (until set: the default for this tank, README)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.25"/>
+    <ScalarVariable name="sensor[7].z" valueReference="113" description="Sensor position on a wall, tank frame z (-1: its default place for this tank, README)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor[8].z" valueReference="115" description="Sensor position on a wall, tank frame z (until set: the default for this tank, README)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.44999999999999996"/>
+    <ScalarVariable name="sensor[8].z" valueReference="115" description="Sensor position on a wall, tank frame z (-1: its default place for this tank, README)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
     </ScalarVariable>
     <ScalarVariable name="sensor[1].size" valueReference="130" description="Sensing face along the wall, centred on the point (a transducer&apos;s diameter); the wall pressure is averaged over it. 0: one particle spacing" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
@@ -198,17 +198,17 @@
     <ScalarVariable name="sensor[8].size" valueReference="137" description="Sensing face along the wall, centred on the point (a transducer&apos;s diameter); the wall pressure is averaged over it. 0: one particle spacing" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="gauge[1].x" valueReference="120" description="Wave gauge position, tank frame x (until set: the default for this tank, README)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.05"/>
+    <ScalarVariable name="gauge[1].x" valueReference="120" description="Wave gauge position, tank frame x (-1: its default place for this tank, README)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
     </ScalarVariable>
-    <ScalarVariable name="gauge[2].x" valueReference="121" description="Wave gauge position, tank frame x (until set: the default for this tank, README)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.35"/>
+    <ScalarVariable name="gauge[2].x" valueReference="121" description="Wave gauge position, tank frame x (-1: its default place for this tank, README)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
     </ScalarVariable>
-    <ScalarVariable name="gauge[3].x" valueReference="122" description="Wave gauge position, tank frame x (until set: the default for this tank, README)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.65"/>
+    <ScalarVariable name="gauge[3].x" valueReference="122" description="Wave gauge position, tank frame x (-1: its default place for this tank, README)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
     </ScalarVariable>
-    <ScalarVariable name="gauge[4].x" valueReference="123" description="Wave gauge position, tank frame x (until set: the default for this tank, README)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.95"/>
+    <ScalarVariable name="gauge[4].x" valueReference="123" description="Wave gauge position, tank frame x (-1: its default place for this tank, README)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
     </ScalarVariable>
     <ScalarVariable name="motion.x" valueReference="200" description="Displacement of the tank origin along inertial x (sway/surge)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
@@ -312,6 +312,63 @@
     <ScalarVariable name="gauge[4].elevation" valueReference="343" description="Free-surface elevation above the tank bottom" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <ScalarVariable name="profile[1].elevation" valueReference="370" description="Free-surface elevation above the bottom at x = (k - 0.5) tank.length / 16: the surface profile" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="profile[2].elevation" valueReference="371" description="Free-surface elevation above the bottom at x = (k - 0.5) tank.length / 16: the surface profile" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="profile[3].elevation" valueReference="372" description="Free-surface elevation above the bottom at x = (k - 0.5) tank.length / 16: the surface profile" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="profile[4].elevation" valueReference="373" description="Free-surface elevation above the bottom at x = (k - 0.5) tank.length / 16: the surface profile" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="profile[5].elevation" valueReference="374" description="Free-surface elevation above the bottom at x = (k - 0.5) tank.length / 16: the surface profile" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="profile[6].elevation" valueReference="375" description="Free-surface elevation above the bottom at x = (k - 0.5) tank.length / 16: the surface profile" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="profile[7].elevation" valueReference="376" description="Free-surface elevation above the bottom at x = (k - 0.5) tank.length / 16: the surface profile" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="profile[8].elevation" valueReference="377" description="Free-surface elevation above the bottom at x = (k - 0.5) tank.length / 16: the surface profile" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="profile[9].elevation" valueReference="378" description="Free-surface elevation above the bottom at x = (k - 0.5) tank.length / 16: the surface profile" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="profile[10].elevation" valueReference="379" description="Free-surface elevation above the bottom at x = (k - 0.5) tank.length / 16: the surface profile" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="profile[11].elevation" valueReference="380" description="Free-surface elevation above the bottom at x = (k - 0.5) tank.length / 16: the surface profile" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="profile[12].elevation" valueReference="381" description="Free-surface elevation above the bottom at x = (k - 0.5) tank.length / 16: the surface profile" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="profile[13].elevation" valueReference="382" description="Free-surface elevation above the bottom at x = (k - 0.5) tank.length / 16: the surface profile" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="profile[14].elevation" valueReference="383" description="Free-surface elevation above the bottom at x = (k - 0.5) tank.length / 16: the surface profile" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="profile[15].elevation" valueReference="384" description="Free-surface elevation above the bottom at x = (k - 0.5) tank.length / 16: the surface profile" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="profile[16].elevation" valueReference="385" description="Free-surface elevation above the bottom at x = (k - 0.5) tank.length / 16: the surface profile" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="frozen.force.x" valueReference="390" description="force.x of the liquid as a rigid mass moving with the tank (mean over the step); force.x minus it is the sloshing&apos;s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="frozen.force.z" valueReference="391" description="force.z of the liquid as a rigid mass moving with the tank (mean over the step): its weight and inertia" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="frozen.moment.y" valueReference="392" description="moment.y of the liquid as a rigid mass moving with the tank (mean over the step); moment.y minus it is the sloshing&apos;s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
     <ScalarVariable name="fluid.mass" valueReference="360" description="Fluid mass the model carries, for tank.breadth (density x filled area x breadth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
@@ -382,6 +439,25 @@
       <Unknown index="90"/>
       <Unknown index="91"/>
       <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="53"/>
@@ -424,6 +500,25 @@
       <Unknown index="90"/>
       <Unknown index="91"/>
       <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

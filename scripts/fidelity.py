@@ -78,7 +78,7 @@ def response_job(job, fmu=FMU):
     and frequency ratio in the default tank; returns the amplitudes and the steepness."""
     length, depth = job.get("length", 1.0), job.get("depth", 0.3)
     w = job["ratio"] * sloshing_frequency(length, depth)
-    start = {"tank.length": length, "fluid.depth": depth, "pivot.x": 0.5 * length, **job["start"]}
+    start = {"tank.length": length, "fluid.depth": depth, "pivot.x_from_centre": 0.0, **job["start"]}
     free = [sloshing_frequency(length, depth, n) for n in (1, 3)]
     out = forced_response(start, job["dof"], job["amplitude"], w, ramp=job.get("ramp", 2.0),
                           stop=job.get("ramp", 2.0) + 1.0 + job.get("periods", 4) * 2 * math.pi / w,

@@ -368,14 +368,29 @@ impl Instance {
         })
     }
 
+    /// A variable's name for messages ("value reference N" if there is none of that type).
+    fn name_of(&self, var_type: VarType, vr: u32) -> String {
+        match self.index.position(var_type, vr) {
+            Some(n) => self.info.variables[n].name.clone(),
+            None => format!("value reference {vr}"),
+        }
+    }
+
     /// Whether a set of a variable with `causality` is allowed in the current state.
-    fn check_set(&self, causality: Causality, function: &str, vr: u32) -> Result<(), Fmi2Status> {
+    fn check_set(
+        &self,
+        var_type: VarType,
+        causality: Causality,
+        function: &str,
+        vr: u32,
+    ) -> Result<(), Fmi2Status> {
         let call = match causality {
             Causality::Parameter => Call::SetParameter,
             Causality::Input => Call::SetInput,
             Causality::Output => {
                 return Err(self.error(&format!(
-                    "{function}: value reference {vr} is an output and cannot be set"
+                    "{function}: {} is an output and cannot be set",
+                    self.name_of(var_type, vr)
                 )));
             }
         };
@@ -383,20 +398,23 @@ impl Instance {
             Ok(())
         } else {
             Err(self.error(&format!(
-                "{function}: value reference {vr} ({}) cannot be set in state {:?}",
+                "{function}: {} ({}) cannot be set in state {:?}",
+                self.name_of(var_type, vr),
                 causality.xml_name(),
                 self.state
             )))
         }
     }
 
-    /// Checks every value reference of a set (type, causality, state), then writes each value.
-    fn set<T: Copy>(
+    /// Checks every value reference of a set (type, causality, state, a finite value), then
+    /// writes each value.
+    fn set<T: Copy + std::fmt::Display>(
         &mut self,
         var_type: VarType,
         function: &str,
         vr: &[u32],
         values: &[T],
+        finite: impl Fn(T) -> bool,
         write: impl Fn(&mut dyn CoSimModel, u32, T) -> Result<(), String>,
     ) -> Fmi2Status {
         for (&r, &v) in vr.iter().zip(values) {
@@ -404,8 +422,12 @@ impl Instance {
                 Ok(c) => c,
                 Err(s) => return s,
             };
-            if let Err(s) = self.check_set(c, function, r) {
+            if let Err(s) = self.check_set(var_type, c, function, r) {
                 return s;
+            }
+            if !finite(v) {
+                let name = self.name_of(var_type, r);
+                return self.error(&format!("{function}: {name} got a non-finite value {v}"));
             }
             if let Err(e) = write(self.model.as_mut(), r, v) {
                 return self.error(&format!("{function}: {e}"));
@@ -415,18 +437,26 @@ impl Instance {
     }
 
     pub fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Fmi2Status {
-        self.set(VarType::Real, "fmi2SetReal", vr, values, |m, r, v| {
-            if !v.is_finite() {
-                return Err(format!("value reference {r} got a non-finite value {v}"));
-            }
-            m.set_real(r, v)
-        })
+        let finite = |v: f64| v.is_finite();
+        self.set(
+            VarType::Real,
+            "fmi2SetReal",
+            vr,
+            values,
+            finite,
+            |m, r, v| m.set_real(r, v),
+        )
     }
 
     pub fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Fmi2Status {
-        self.set(VarType::Integer, "fmi2SetInteger", vr, values, |m, r, v| {
-            m.set_integer(r, v)
-        })
+        self.set(
+            VarType::Integer,
+            "fmi2SetInteger",
+            vr,
+            values,
+            |_| true,
+            |m, r, v| m.set_integer(r, v),
+        )
     }
 
     pub fn set_input_derivatives(
@@ -443,15 +473,15 @@ impl Instance {
                 Some(v) if v.causality == Causality::Input => {}
                 _ => {
                     return self.error(&format!(
-                        "fmi2SetRealInputDerivatives: value reference {} is not a Real input",
-                        vr[k]
+                        "fmi2SetRealInputDerivatives: {} is not a Real input",
+                        self.name_of(VarType::Real, vr[k])
                     ));
                 }
             }
             if !values[k].is_finite() {
                 return self.error(&format!(
                     "fmi2SetRealInputDerivatives: non-finite derivative for {}",
-                    vr[k]
+                    self.name_of(VarType::Real, vr[k])
                 ));
             }
             if let Err(e) = self.model.set_input_derivative(vr[k], order[k], values[k]) {

@@ -141,27 +141,37 @@ pub struct ModelInfo {
     pub osp_ports: Vec<OspPort>,
 }
 
-/// The causality of every (type, value reference), in one table per type indexed by the value
-/// reference: a master reads and writes values every step, and even a binary search (its
-/// mispredicted branches) cost a fair share of a linear model's step.
+/// The causality and position in the variable list of every (type, value reference), in one
+/// table per type indexed by the value reference: a master reads and writes values every step,
+/// and even a binary search (its mispredicted branches) cost a fair share of a linear model's
+/// step.
 #[derive(Clone, Debug)]
-pub struct CausalityIndex([Vec<Option<Causality>>; 4]);
+pub struct CausalityIndex([Vec<Option<(Causality, u32)>>; 4]);
 
 impl CausalityIndex {
     pub fn new(info: &ModelInfo) -> Self {
-        let mut tables: [Vec<Option<Causality>>; 4] = Default::default();
-        for v in &info.variables {
+        let mut tables: [Vec<Option<(Causality, u32)>>; 4] = Default::default();
+        for (n, v) in info.variables.iter().enumerate() {
             let table = &mut tables[v.var_type as usize];
             let at = v.value_reference as usize;
             if table.len() <= at {
                 table.resize(at + 1, None);
             }
-            table[at] = Some(v.causality);
+            table[at] = Some((v.causality, n as u32));
         }
         Self(tables)
     }
 
     pub fn causality(&self, var_type: VarType, vr: u32) -> Option<Causality> {
+        self.entry(var_type, vr).map(|(c, _)| c)
+    }
+
+    /// The position of the variable in the model's variable list.
+    pub fn position(&self, var_type: VarType, vr: u32) -> Option<usize> {
+        self.entry(var_type, vr).map(|(_, n)| n as usize)
+    }
+
+    fn entry(&self, var_type: VarType, vr: u32) -> Option<(Causality, u32)> {
         self.0[var_type as usize]
             .get(vr as usize)
             .copied()

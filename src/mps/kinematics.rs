@@ -181,6 +181,7 @@ impl TankMotion for Harmonic {
 
 /// Cubic Hermite pose from (p0, v0) at t0 to (p1, v1) at t0 + h: how a co-simulation step
 /// interpolates its inputs (C1 across steps).
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct HermiteMotion {
     pub t0: f64,
     pub h: f64,

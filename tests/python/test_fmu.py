@@ -102,24 +102,83 @@ class _Texts(list):
 
 
 def test_a_resized_tank_runs_with_probes_that_follow_it():
-    """Changing only the tank's size: the default sensors and gauges move with its walls."""
+    """Changing only the tank's size: the default sensors and gauges move with its walls (their
+    coordinates stay -1, "its default place for this tank")."""
     messages = []
     slave, vr = _open({"tank.length": 0.6, "tank.height": 0.4}, messages)
     try:
         xs = slave.getReal([vr[f"sensor[{k}].x"] for k in range(1, 9)])
-        zs = slave.getReal([vr[f"sensor[{k}].z"] for k in range(1, 9)])
-        gauges = slave.getReal([vr[f"gauge[{k}].x"] for k in range(1, 5)])
-        assert xs == [0.0] * 4 + [0.6] * 4
-        assert max(zs) == pytest.approx(0.3) and min(zs) > 0
-        assert all(0 < g < 0.6 for g in gauges)
+        assert xs == [-1.0] * 8
         for k in range(20):
             slave.setReal([vr["motion.x"]], [0.005 * np.sin(5.0 * k * 0.01)])
             slave.doStep(currentCommunicationPoint=k * 0.01, communicationStepSize=0.01)
         (mass,) = slave.getReal([vr["fluid.mass"]])
         assert mass == pytest.approx(RHO * 0.6 * 0.3 * 0.1, rel=1e-9)
-        p1 = slave.getReal([vr["sensor[1].p_mean"]])[0]
-        assert abs(p1 - RHO * G * (0.3 - zs[0])) / (RHO * G * (0.3 - zs[0])) < 0.1
+        # Sensors 1 and 5 sit on the left and right walls at 1/12 of the height: they read the
+        # hydrostatic pressure there; the gauges read the fill inside the tank.
+        for k in (1, 5):
+            p = slave.getReal([vr[f"sensor[{k}].p_mean"]])[0]
+            want = RHO * G * (0.3 - 0.4 / 12)
+            assert abs(p - want) / want < 0.1, (k, p, want)
+        gauges = slave.getReal([vr[f"gauge[{k}].elevation"] for k in range(1, 5)])
+        assert all(abs(g - 0.3) < 0.05 for g in gauges), gauges
         assert slave.getBoolean([vr["solver.healthy"]]) == [True]
+    finally:
+        slave.terminate()
+        slave.freeInstance()
+
+
+def test_every_xml_start_value_applied_gives_a_working_fmu_for_any_tank():
+    """A master that sets every start value of the XML, then changes only the tank: it
+    initialises, steps, and at rest its moment about the pivot (by default the bottom's centre)
+    is below 0.5 % of weight x length."""
+    from fmpy import read_model_description
+
+    md = read_model_description(FMU)
+    start = {v.name: v.start for v in md.modelVariables
+             if v.causality == "parameter" and v.start is not None}
+    start.update({"tank.length": 0.8, "tank.height": 0.45, "fluid.depth": 0.12})
+    messages = []
+    slave, vr = _open(start, messages)
+    try:
+        for k in range(50):
+            slave.doStep(currentCommunicationPoint=k * 0.01, communicationStepSize=0.01)
+        moment, mass = slave.getReal([vr["moment.y"], vr["fluid.mass"]])
+        weight_length = mass * G * 0.8
+        assert abs(moment) < 0.005 * weight_length, (moment, weight_length)
+        assert slave.getBoolean([vr["solver.healthy"]]) == [True]
+        # At rest the frozen liquid's loads are the whole loads.
+        fz, frozen_fz, frozen_m = slave.getReal([vr["force.z"], vr["frozen.force.z"], vr["frozen.moment.y"]])
+        assert abs(fz - frozen_fz) < 0.01 * mass * G and abs(frozen_m) < 1e-9 * weight_length
+    finally:
+        slave.terminate()
+        slave.freeInstance()
+
+
+def test_an_error_after_initialisation_names_the_variable():
+    messages = []
+    slave, vr = _open({}, messages)
+    try:
+        with pytest.raises(Exception):
+            slave.setReal([vr["tank.length"]], [0.8])
+        assert any("tank.length" in m and "cannot be set" in m for m in messages), messages
+    finally:
+        slave.terminate()
+        slave.freeInstance()
+
+
+def test_degrees_typed_as_radians_log_a_warning_and_run_on():
+    messages = []
+    slave, vr = _open({}, messages)
+    try:
+        slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.01)
+        slave.setReal([vr["motion.theta"]], [5.0])
+        try:
+            slave.doStep(currentCommunicationPoint=0.01, communicationStepSize=0.01)
+        except Exception:
+            pass  # a 286-degree roll within 10 ms may well break the flow; the warning comes first
+        warned = [m for m in messages if "motion.theta" in m and "degrees" in m]
+        assert warned, messages
     finally:
         slave.terminate()
         slave.freeInstance()

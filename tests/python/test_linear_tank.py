@@ -35,7 +35,7 @@ def forced_roll_moment(omega, amplitude, stop=8.0, step=0.01, ramp=2.0):
     `ramp` seconds (so the free sloshing mode is hardly excited), passing exact derivatives.
     Returns the moment amplitude per unit roll at omega (least squares over t > ramp + 0.5 s,
     with the first sloshing mode and a mean fitted alongside)."""
-    s, vr = open_slave("MpsTank", {"fluid.depth": H, "pivot.x": L / 2, "pivot.z": 0.0})
+    s, vr = open_slave("MpsTank", {"fluid.depth": H, "pivot.x_from_centre": 0.0, "pivot.z": 0.0})
     motion = ramped_harmonic(amplitude, omega, ramp)
     times, moments = [], []
     for k in range(int(round(stop / step))):

@@ -11,6 +11,17 @@ use crate::state_bytes::{Reader, StateError, Writer};
 /// Input samples kept for extrapolation (the newest is the current input).
 const HISTORY: usize = 3;
 
+/// Largest roll angle a ship's tank plausibly reaches \[rad\] (57 degrees): beyond, likely an
+/// angle in degrees.
+pub const PLAUSIBLE_ROLL: f64 = 1.0;
+/// Largest plausible roll rate \[rad/s\] (170 degrees per second).
+pub const PLAUSIBLE_ROLL_RATE: f64 = 3.0;
+/// Largest plausible speed of sway or heave \[m/s\]: beyond, likely millimetres as metres.
+pub const PLAUSIBLE_SPEED: f64 = 20.0;
+
+/// The inputs' names, in axis order.
+pub const NAMES: [&str; 3] = ["motion.x", "motion.z", "motion.theta"];
+
 /// The inputs `motion.x`, `motion.z`, `motion.theta`, their derivatives for the next step and
 /// the samples of past steps.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -97,6 +108,41 @@ impl MotionInput {
             }
         }
         (pos, vel)
+    }
+
+    /// Per input, what makes the step from `t0` implausible for a ship (a roll angle or a rate
+    /// beyond the limits above, from the derivative if given, else from the last sample), as
+    /// a message naming the input and the likely unit mistake.
+    pub fn implausible(&self, t0: f64) -> [Option<String>; 3] {
+        let last = self.history.iter().rev().find(|(t, _)| *t < t0 - 1e-12);
+        std::array::from_fn(|axis| {
+            let value = self.value[axis];
+            let rate = self.derivative[axis][0]
+                .or_else(|| last.map(|(t, x)| (value - x[axis]) / (t0 - t)));
+            let name = NAMES[axis];
+            if axis == 2 {
+                if value.abs() > PLAUSIBLE_ROLL {
+                    return Some(format!(
+                        "{name} = {value} rad ({:.0} degrees) is beyond any ship's roll: an angle \
+                         in degrees? It takes radians",
+                        value.to_degrees()
+                    ));
+                }
+                if let Some(r) = rate.filter(|r| r.abs() > PLAUSIBLE_ROLL_RATE) {
+                    return Some(format!(
+                        "{name} changes at {r:.3} rad/s ({:.0} degrees/s), beyond any ship's roll \
+                         rate ({PLAUSIBLE_ROLL_RATE} rad/s): an angle in degrees? It takes radians",
+                        r.to_degrees()
+                    ));
+                }
+            } else if let Some(r) = rate.filter(|r| r.abs() > PLAUSIBLE_SPEED) {
+                return Some(format!(
+                    "{name} changes at {r:.3} m/s, beyond any ship's speed of sway or heave \
+                     ({PLAUSIBLE_SPEED} m/s): millimetres given as metres? It takes metres"
+                ));
+            }
+            None
+        })
     }
 
     pub fn write(&self, w: &mut Writer) {
@@ -230,6 +276,36 @@ mod tests {
         input.set_derivative(0, 1, 2.0).unwrap();
         input.step_taken(0.3);
         assert_eq!(input.derivative, [[None; 2]; 3], "used for one step only");
+    }
+
+    #[test]
+    fn degrees_or_millimetres_are_named_as_likely_unit_mistakes_and_ship_motion_is_not() {
+        // A ship rolling 20 degrees at 10 s and swaying 2 m at 10 s, sampled every 10 ms.
+        let roll = |t: f64| 20f64.to_radians() * (0.2 * std::f64::consts::PI * t).sin();
+        let ship = sampled(roll, 0.01, 2.0);
+        assert_eq!(ship.implausible(2.0), [None, None, None]);
+        // 5 typed for 5 degrees.
+        let mut input = ship.clone();
+        input.set(2, 5.0);
+        let [_, _, theta] = input.implausible(2.0);
+        let theta = theta.expect("a warning");
+        assert!(
+            theta.contains("motion.theta") && theta.contains("degrees"),
+            "{theta}"
+        );
+        // A roll that jumps 2 degrees in 10 ms, as a master's degrees-per-step would.
+        let mut fast = ship.clone();
+        fast.set(2, roll(2.0) + 0.035);
+        assert!(fast.implausible(2.0)[2].as_ref().unwrap().contains("rad/s"));
+        // 30 mm typed as 30 m within a step.
+        let mut sway = ship.clone();
+        sway.set(0, sway.value(0) + 30.0);
+        let x = sway.implausible(2.0)[0].clone().expect("a warning");
+        assert!(x.contains("motion.x") && x.contains("millimetres"), "{x}");
+        // A derivative speaks for itself.
+        let mut said = ship.clone();
+        said.set_derivative(1, 1, 25.0).unwrap();
+        assert!(said.implausible(2.0)[1].is_some());
     }
 
     #[test]

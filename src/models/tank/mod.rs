@@ -11,14 +11,17 @@ use crate::fmi2::model::{CoSimModel, LogMessage};
 use crate::fmi2::table::Table;
 use crate::fmi2::variables::{Enumeration, ModelInfo, OspPort, OspPortKind, Unit};
 use crate::mps::PressureScheme;
+use crate::mps::Vec2;
 use crate::mps::kinematics::HermiteMotion;
-use crate::physics::{Quantity, STEEPNESS_LIMIT, TankPhysics};
+use crate::physics::{
+    Quantity, STEEPNESS_LIMIT, TankPhysics, frozen_liquid_loads, frozen_liquid_mean,
+};
 use crate::state_bytes::{Reader, Writer};
 use inputs::MotionInput;
 use parameters::{TankModel, TankParameters};
 use variables::VR_MOTION;
 
-pub use parameters::{N_GAUGES, N_SENSORS};
+pub use parameters::{N_GAUGES, N_PROFILE, N_SENSORS};
 
 pub const GUID: &str = "{6d3c1f0e-5b1a-4c7e-9a52-8f3e2b7d4a10}";
 
@@ -95,8 +98,13 @@ pub struct MpsTank {
     input: MotionInput,
     /// The physics once initialised.
     physics: Option<Box<dyn TankPhysics>>,
+    /// The walls' motion over the last step (None before the first): the frozen liquid's
+    /// loads are its means, formed when read.
+    last_motion: Option<HermiteMotion>,
     /// Whether the last step's steepness was past the linear limit (warned once per crossing).
     beyond_linear: bool,
+    /// Per input, whether the last step's was implausible (warned once per crossing).
+    implausible: [bool; 3],
     healthy: bool,
 }
 
@@ -107,7 +115,9 @@ impl MpsTank {
             parameters: TankParameters::default(),
             input: MotionInput::default(),
             physics: None,
+            last_motion: None,
             beyond_linear: false,
+            implausible: [false; 3],
             healthy: true,
         }
     }
@@ -115,6 +125,30 @@ impl MpsTank {
     /// A quantity of the last step (0 before initialisation).
     fn read(&self, q: Quantity) -> f64 {
         self.physics.as_ref().map_or(0.0, |p| p.read(q))
+    }
+
+    /// The frozen liquid's force (tank frame) and moment, means over the last step; at the
+    /// start pose before the first step, zero before initialisation.
+    fn frozen_liquid(&self) -> (Vec2, f64) {
+        let Some(physics) = &self.physics else {
+            return (Vec2::zeros(), 0.0);
+        };
+        match &self.last_motion {
+            Some(m) => frozen_liquid_mean(physics.scene(), m, m.t0, m.t0 + m.h),
+            None => frozen_liquid_loads(physics.scene(), &physics.kinematics()),
+        }
+    }
+
+    /// Warnings for inputs no ship gives, once each time an input becomes implausible.
+    fn check_plausible(&mut self, t: f64, messages: &mut Vec<LogMessage>) {
+        for (axis, finding) in self.input.implausible(t).into_iter().enumerate() {
+            if let Some(text) = &finding
+                && !self.implausible[axis]
+            {
+                messages.push(LogMessage::Warning(format!("t = {t:.4} s: {text}")));
+            }
+            self.implausible[axis] = finding.is_some();
+        }
     }
 }
 
@@ -154,12 +188,18 @@ impl CoSimModel for MpsTank {
             .map_err(|e| e.to_string())?;
         self.input.clear_history();
         self.physics = Some(physics);
+        self.last_motion = None;
         self.healthy = true;
         self.beyond_linear = false;
-        Ok(self.parameters.setup_warnings())
+        self.implausible = [false; 3];
+        let mut messages = vec![self.parameters.setup_summary()];
+        messages.extend(self.parameters.setup_warnings());
+        Ok(messages)
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<Vec<LogMessage>, String> {
+        let mut messages = Vec::new();
+        self.check_plausible(t, &mut messages);
         let (p1, v1) = self.input.target(t, t + h);
         let Some(physics) = self.physics.as_mut() else {
             return Err("not initialised".into());
@@ -177,7 +217,7 @@ impl CoSimModel for MpsTank {
             self.healthy = false;
             return Err(e.to_string());
         }
-        let mut messages = Vec::new();
+        self.last_motion = Some(motion);
         let linear = self.parameters.model == TankModel::Linear;
         // The linear model's steps take nanoseconds: no line unless asked for.
         if !linear {
@@ -203,6 +243,17 @@ impl CoSimModel for MpsTank {
         w.u8(self.healthy as u8);
         self.input.write(&mut w);
         w.u8(self.beyond_linear as u8);
+        self.implausible.iter().for_each(|b| w.u8(*b as u8));
+        match &self.last_motion {
+            Some(m) => {
+                w.u8(1);
+                [m.t0, m.h].iter().for_each(|x| w.f64(*x));
+                for a in [m.p0, m.v0, m.p1, m.v1] {
+                    a.iter().for_each(|x| w.f64(*x));
+                }
+            }
+            None => w.u8(0),
+        }
         match &self.physics {
             Some(p) => {
                 w.u8(1);
@@ -219,6 +270,28 @@ impl CoSimModel for MpsTank {
         let healthy = r.u8().map_err(corrupt)? != 0;
         let input = MotionInput::read(&mut r).map_err(corrupt)?;
         let beyond_linear = r.u8().map_err(corrupt)? != 0;
+        let mut implausible = [false; 3];
+        for b in &mut implausible {
+            *b = r.u8().map_err(corrupt)? != 0;
+        }
+        let last_motion = match r.u8().map_err(corrupt)? {
+            0 => None,
+            _ => {
+                let mut v = [0.0; 14];
+                for x in &mut v {
+                    *x = r.f64().map_err(corrupt)?;
+                }
+                let three = |at: usize| [v[at], v[at + 1], v[at + 2]];
+                Some(HermiteMotion {
+                    t0: v[0],
+                    h: v[1],
+                    p0: three(2),
+                    v0: three(5),
+                    p1: three(8),
+                    v1: three(11),
+                })
+            }
+        };
         if r.u8().map_err(corrupt)? != 0 {
             let mut physics = match self.physics.take() {
                 Some(p) => p,
@@ -231,6 +304,8 @@ impl CoSimModel for MpsTank {
             self.physics = None;
         }
         self.beyond_linear = beyond_linear;
+        self.implausible = implausible;
+        self.last_motion = last_motion;
         self.healthy = healthy;
         self.input = input;
         Ok(())

@@ -11,6 +11,12 @@ use crate::physics::TankPhysics;
 
 pub const N_SENSORS: usize = default_probes::SENSORS;
 pub const N_GAUGES: usize = default_probes::GAUGE_X_FRACTION.len();
+/// Points of the surface profile output, equally spaced along the tank.
+pub const N_PROFILE: usize = 16;
+
+/// A probe coordinate that is not set: the probe takes its default place for the tank's size.
+/// No probe lies at a negative coordinate of the tank frame, so the value cannot mean a place.
+pub const FOLLOWS_TANK: f64 = -1.0;
 
 /// Most worker threads an instance may ask for.
 pub const MAX_THREADS: i32 = 256;
@@ -55,11 +61,11 @@ impl TankModel {
 /// Everything the parameters set, before initialisation.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TankParameters {
-    /// The scene as set; unplaced probes are filled in from the tank's size (`placed_scene`).
+    /// The scene as set: probe coordinates of [`FOLLOWS_TANK`] are filled in from the tank's
+    /// size, and the pivot from its offset, by `placed_scene`.
     pub scene: SceneConfig,
-    /// Which sensors (x or z) and gauges the master placed.
-    pub sensor_placed: [bool; N_SENSORS],
-    pub gauge_placed: [bool; N_GAUGES],
+    /// The pivot's x from the tank's centre line \[m\] (`pivot.x_from_centre`).
+    pub pivot_from_centre: f64,
     pub scheme: SchemeChoice,
     pub courant: f64,
     pub threads: i32,
@@ -71,15 +77,15 @@ pub struct TankParameters {
 
 impl Default for TankParameters {
     fn default() -> Self {
-        let d = SceneConfig::default();
-        let mut scene = d.clone();
-        scene.sensors = default_probes::sensors(d.tank_length, d.tank_height);
-        scene.gauges = default_probes::gauges(d.tank_length);
-        scene.sensor_sizes = vec![0.0; N_SENSORS];
+        let scene = SceneConfig {
+            sensors: vec![Vec2::new(FOLLOWS_TANK, FOLLOWS_TANK); N_SENSORS],
+            sensor_sizes: vec![0.0; N_SENSORS],
+            gauges: vec![FOLLOWS_TANK; N_GAUGES],
+            ..SceneConfig::default()
+        };
         Self {
             scene,
-            sensor_placed: [false; N_SENSORS],
-            gauge_placed: [false; N_GAUGES],
+            pivot_from_centre: 0.0,
             scheme: SchemeChoice::default(),
             courant: SolverSettings::default().courant,
             threads: 0,
@@ -91,47 +97,78 @@ impl Default for TankParameters {
 }
 
 impl TankParameters {
-    /// Where sensor k is: as placed, or at its default for this tank.
+    /// Where sensor k is: each coordinate as set, or its default for this tank.
     pub fn sensor_position(&self, k: usize) -> Vec2 {
         let sc = &self.scene;
-        if self.sensor_placed[k] {
-            sc.sensors[k]
-        } else {
-            default_probes::sensor(k, sc.tank_length, sc.tank_height)
-        }
+        let default = default_probes::sensor(k, sc.tank_length, sc.tank_height);
+        let set = sc.sensors[k];
+        Vec2::new(
+            if set.x == FOLLOWS_TANK {
+                default.x
+            } else {
+                set.x
+            },
+            if set.y == FOLLOWS_TANK {
+                default.y
+            } else {
+                set.y
+            },
+        )
     }
 
-    /// Places one coordinate of sensor k (`axis` 0: x, 1: z); the other keeps its current
-    /// value (its default for this tank until set).
-    pub fn place_sensor(&mut self, k: usize, axis: usize, value: f64) {
-        if !self.sensor_placed[k] {
-            self.scene.sensors[k] = self.sensor_position(k);
-            self.sensor_placed[k] = true;
-        }
-        self.scene.sensors[k][axis] = value;
-    }
-
-    /// Where gauge k is: as placed, or at its default for this tank.
+    /// Where gauge k is: as set, or at its default for this tank.
     pub fn gauge_position(&self, k: usize) -> f64 {
-        if self.gauge_placed[k] {
-            self.scene.gauges[k]
-        } else {
-            default_probes::gauge(k, self.scene.tank_length)
+        match self.scene.gauges[k] {
+            FOLLOWS_TANK => default_probes::gauge(k, self.scene.tank_length),
+            x => x,
         }
     }
 
-    pub fn place_gauge(&mut self, k: usize, x: f64) {
-        self.gauge_placed[k] = true;
-        self.scene.gauges[k] = x;
+    /// Where profile point k is: the middle of the k-th of `N_PROFILE` equal lengths.
+    pub fn profile_position(&self, k: usize) -> f64 {
+        (k as f64 + 0.5) / N_PROFILE as f64 * self.scene.tank_length
     }
 
-    /// The scene with every probe the master did not place put at its default for this tank.
+    /// The pivot in the tank frame.
+    pub fn pivot(&self) -> Vec2 {
+        Vec2::new(
+            0.5 * self.scene.tank_length + self.pivot_from_centre,
+            self.scene.pivot.y,
+        )
+    }
+
+    /// The scene the physics gets: every probe at its place for this tank, the gauges followed
+    /// by the profile points, the pivot from its offset.
     pub fn placed_scene(&self) -> SceneConfig {
+        let gauges = (0..N_GAUGES).map(|k| self.gauge_position(k));
+        let profile = (0..N_PROFILE).map(|k| self.profile_position(k));
         SceneConfig {
             sensors: (0..N_SENSORS).map(|k| self.sensor_position(k)).collect(),
-            gauges: (0..N_GAUGES).map(|k| self.gauge_position(k)).collect(),
+            gauges: gauges.chain(profile).collect(),
+            pivot: self.pivot(),
             ..self.scene.clone()
         }
+    }
+
+    /// What the log says about the setup: where the probes and the pivot are.
+    pub fn setup_summary(&self) -> LogMessage {
+        let scene = self.placed_scene();
+        let sensors: Vec<String> = scene
+            .sensors
+            .iter()
+            .map(|s| format!("({:.4}, {:.4})", s.x, s.y))
+            .collect();
+        let gauges: Vec<String> = scene.gauges[..N_GAUGES]
+            .iter()
+            .map(|x| format!("{x:.4}"))
+            .collect();
+        LogMessage::Info(format!(
+            "tank frame: pivot at ({:.4}, {:.4}) m; sensors at {} m; gauges at x = {} m",
+            scene.pivot.x,
+            scene.pivot.y,
+            sensors.join(", "),
+            gauges.join(", ")
+        ))
     }
 
     /// The particle model's settings.
@@ -193,21 +230,32 @@ mod tests {
     use super::*;
 
     #[test]
-    fn unplaced_probes_follow_the_tank_and_one_coordinate_places_a_sensor() {
+    fn unset_probes_and_the_pivot_follow_the_tank_and_each_coordinate_is_set_alone() {
         let mut p = TankParameters::default();
         p.scene.tank_length = 0.8;
         p.scene.tank_height = 0.45;
         let scene = p.placed_scene();
         assert_eq!(scene.sensors[5], Vec2::new(0.8, 0.25 * 0.45));
         assert_eq!(scene.gauges[3], 0.95 * 0.8);
-        // Setting z keeps the default x of this tank (the right wall) and pins the sensor.
-        p.place_sensor(5, 1, 0.2);
+        assert_eq!(scene.pivot, Vec2::new(0.4, 0.0));
+        assert_eq!(scene.gauges.len(), N_GAUGES + N_PROFILE);
+        assert_eq!(scene.gauges[N_GAUGES], 0.8 / 32.0);
+        // Setting z keeps the default x of this tank (the right wall), whatever its length.
+        p.scene.sensors[5].y = 0.2;
         p.scene.tank_length = 0.9;
-        assert_eq!(p.placed_scene().sensors[5], Vec2::new(0.8, 0.2));
+        assert_eq!(p.placed_scene().sensors[5], Vec2::new(0.9, 0.2));
         assert_eq!(p.placed_scene().sensors[4], Vec2::new(0.9, 0.45 / 12.0));
-        p.place_gauge(0, 0.3);
+        p.scene.gauges[0] = 0.3;
         assert_eq!(p.placed_scene().gauges[0], 0.3);
         assert_eq!(p.placed_scene().gauges[1], 0.35 * 0.9);
+        // A pivot 0.35 m below the bottom and 0.1 m right of the centre line.
+        p.pivot_from_centre = 0.1;
+        p.scene.pivot.y = -0.35;
+        assert_eq!(p.placed_scene().pivot, Vec2::new(0.55, -0.35));
+        let LogMessage::Info(summary) = p.setup_summary() else {
+            panic!("an info line")
+        };
+        assert!(summary.contains("pivot at (0.5500, -0.3500)"), "{summary}");
     }
 
     #[test]

@@ -3,7 +3,7 @@
 //! this list (`fmi2::table`).
 
 use super::MpsTank;
-use super::parameters::{MAX_THREADS, N_GAUGES, N_SENSORS, TankModel};
+use super::parameters::{MAX_THREADS, N_GAUGES, N_PROFILE, N_SENSORS, TankModel};
 use crate::fmi2::table::Declared;
 
 /// A declaration of this model.
@@ -111,17 +111,18 @@ fn scene_parameters() -> Vec<D> {
             parameter!(scene.gravity),
         ),
         D::parameter(
-            "pivot.x",
-            9,
+            "pivot.x_from_centre",
+            22,
             "m",
-            "Rotation pivot, tank frame x",
-            parameter!(scene.pivot.x),
+            "Rotation pivot's distance from the tank's centre line along x (0: centred)",
+            parameter!(pivot_from_centre),
         ),
         D::parameter(
             "pivot.z",
             10,
             "m",
-            "Rotation pivot, tank frame z",
+            "Rotation pivot's height above the tank bottom (negative: below it, as a ship's roll \
+             axis)",
             parameter!(scene.pivot.y),
         ),
         D::parameter(
@@ -266,12 +267,12 @@ fn probe_parameters() -> Vec<D> {
             "sensor[k].x",
             100,
             "m",
-            "Sensor position on a wall, tank frame x (until set: the default for this tank, \
+            "Sensor position on a wall, tank frame x (-1: its default place for this tank, \
              README)",
             (
-                |m, k| m.parameters.sensor_position(k).x,
+                |m, k| m.parameters.scene.sensors[k].x,
                 |m, k, v| {
-                    m.parameters.place_sensor(k, 0, v);
+                    m.parameters.scene.sensors[k].x = v;
                     Ok(())
                 },
             ),
@@ -281,12 +282,12 @@ fn probe_parameters() -> Vec<D> {
             "sensor[k].z",
             101,
             "m",
-            "Sensor position on a wall, tank frame z (until set: the default for this tank, \
+            "Sensor position on a wall, tank frame z (-1: its default place for this tank, \
              README)",
             (
-                |m, k| m.parameters.sensor_position(k).y,
+                |m, k| m.parameters.scene.sensors[k].y,
                 |m, k, v| {
-                    m.parameters.place_sensor(k, 1, v);
+                    m.parameters.scene.sensors[k].y = v;
                     Ok(())
                 },
             ),
@@ -311,11 +312,11 @@ fn probe_parameters() -> Vec<D> {
             "gauge[k].x",
             120,
             "m",
-            "Wave gauge position, tank frame x (until set: the default for this tank, README)",
+            "Wave gauge position, tank frame x (-1: its default place for this tank, README)",
             (
-                |m, k| m.parameters.gauge_position(k),
+                |m, k| m.parameters.scene.gauges[k],
                 |m, k, v| {
-                    m.parameters.place_gauge(k, v);
+                    m.parameters.scene.gauges[k] = v;
                     Ok(())
                 },
             ),
@@ -424,6 +425,39 @@ fn outputs() -> Vec<D> {
             |m, k| m.read(Quantity::GaugeElevation(k)),
         )
         .indexed(N_GAUGES, 1),
+        D::output(
+            "profile[k].elevation",
+            370,
+            "m",
+            "Free-surface elevation above the bottom at x = (k - 0.5) tank.length / 16: the \
+             surface profile",
+            |m, k| m.read(Quantity::GaugeElevation(N_GAUGES + k)),
+        )
+        .indexed(N_PROFILE, 1),
+        D::output(
+            "frozen.force.x",
+            390,
+            "N",
+            "force.x of the liquid as a rigid mass moving with the tank (mean over the step); \
+             force.x minus it is the sloshing's",
+            |m, _| m.frozen_liquid().0.x,
+        ),
+        D::output(
+            "frozen.force.z",
+            391,
+            "N",
+            "force.z of the liquid as a rigid mass moving with the tank (mean over the step): its \
+             weight and inertia",
+            |m, _| m.frozen_liquid().0.y,
+        ),
+        D::output(
+            "frozen.moment.y",
+            392,
+            "N.m",
+            "moment.y of the liquid as a rigid mass moving with the tank (mean over the step); \
+             moment.y minus it is the sloshing's",
+            |m, _| m.frozen_liquid().1,
+        ),
         D::output(
             "fluid.mass",
             360,
