@@ -21,7 +21,6 @@ use std::time::Instant;
 const VR_TANK_LENGTH: u32 = 1;
 const VR_TANK_HEIGHT: u32 = 2;
 const VR_DEPTH: u32 = 4;
-const VR_PIVOT_X: u32 = 9;
 const VR_MODEL: u32 = 15;
 const VR_THETA: u32 = 202;
 const VR_OUT: [u32; 3] = [330, 331, 332];
@@ -80,11 +79,9 @@ fn linear_tank(import: &Fmi2Import, name: &str, (l, ht, d): (f64, f64, f64)) -> 
         .expect("instantiate");
     tank.setup_experiment(None, 0.0, None).unwrap();
     Common::enter_initialization_mode(&mut tank).unwrap();
-    tank.set_real(
-        &[VR_TANK_LENGTH, VR_TANK_HEIGHT, VR_DEPTH, VR_PIVOT_X],
-        &[l, ht, d, 0.5 * l],
-    )
-    .unwrap();
+    // The pivot defaults to the bottom's centre (pivot.x_from_centre 0, pivot.z 0).
+    tank.set_real(&[VR_TANK_LENGTH, VR_TANK_HEIGHT, VR_DEPTH], &[l, ht, d])
+        .unwrap();
     tank.set_integer(&[VR_MODEL], &[1]).unwrap();
     Common::exit_initialization_mode(&mut tank).unwrap();
     tank

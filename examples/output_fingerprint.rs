@@ -46,11 +46,15 @@ fn run(info: &ModelInfo, (_, integers, reals): &Configuration) -> Result<(u64, S
     }
     fmu.initialize(0.0)?;
     let motion = ["motion.x", "motion.z", "motion.theta"].map(|n| vr(info, n));
-    // In the order of (type, value reference), which does not depend on the table's layout.
+    // In the order of (type, value reference), which does not depend on the table's layout; the
+    // outputs added since c5b50d2 (profile, frozen liquid, damping) are left out, so that the
+    // same physics prints the same lines there and here.
+    let added = ["profile[", "frozen.", "linear.damping_ratio"];
     let mut outputs: Vec<_> = info
         .variables
         .iter()
         .filter(|v| v.causality == Causality::Output)
+        .filter(|v| !added.iter().any(|a| v.name.starts_with(a)))
         .collect();
     outputs.sort_by_key(|v| (v.var_type, v.value_reference));
     let mut hash = Fnv(0xcbf2_9ce4_8422_2325);

@@ -1,5 +1,7 @@
-"""Couples ShipRoll.fmu and MpsTank.fmu with fmpy's FMU2Slave: the ship's roll (with its rate and
-acceleration as input derivatives) drives the tank; the tank's moment drives the ship.
+"""Couples ShipRoll.fmu and MpsTank.fmu with fmpy's FMU2Slave, a sequential master under the FMI
+convention (a value set before doStep(t, h) is the input at t): each step the tank takes the
+ship's roll at t, with its rate and acceleration as input derivatives, and steps; then the ship
+takes the tank's moment over [t, t + h] (held over the step) and steps.
 
     .venv/bin/python examples/ship_roll.py --stop 20 --wave-period 1.3 --depth 0.1 --out out/ship_roll.csv
 
@@ -35,7 +37,8 @@ def open_slave(name, start, fmu_dir=None):
 
 def couple(stop=20.0, step=0.01, wave_period=1.3, depth=0.1, spacing=0.02, wave_moment=None, ship=None,
            tank=None, fmu_dir=None):
-    """Runs the coupled ship + tank; returns rows (time, roll.theta, roll.omega, tank.moment).
+    """Runs the coupled ship + tank; returns rows (t + h, roll.theta and roll.omega at t + h, the
+    tank's moment over [t, t + h]).
     depth = 0 runs the ship alone (an empty tank carries no moment); wave_moment = None keeps
     ShipRoll's default amplitude; `ship` and `tank` override other start values by name
     (`tank={"solver.model": 1}` couples the linear modal tank); `fmu_dir` holds both FMUs
@@ -44,22 +47,25 @@ def couple(stop=20.0, step=0.01, wave_period=1.3, depth=0.1, spacing=0.02, wave_
     if wave_moment is not None:
         ship_start["wave.moment_amplitude"] = wave_moment
     ship, sv = open_slave("ShipRoll", ship_start, fmu_dir)
+    roll = [sv["roll.theta"], sv["roll.omega"], sv["roll.alpha"]]
+    theta, omega, alpha = ship.getReal(roll)  # the roll at t = 0
+    # The tank starts where the ship does (its liquid at rest in the tank at that roll).
     tank_start = {"fluid.depth": depth, "particle.spacing": spacing, "pivot.x_from_centre": 0.0, "pivot.z": 0.0,
-                  **(tank or {})}
+                  "motion.theta": theta, **(tank or {})}
     tank = None
     if depth > 0:
         tank, tv = open_slave("MpsTank", tank_start, fmu_dir)
     rows, moment = [], 0.0
     for k in range(int(round(stop / step))):
         t = k * step
-        ship.setReal([sv["tank.moment"]], [moment])
-        ship.doStep(currentCommunicationPoint=t, communicationStepSize=step)
-        theta, omega, alpha = ship.getReal([sv["roll.theta"], sv["roll.omega"], sv["roll.alpha"]])
         if tank is not None:
             tank.setReal([tv["motion.theta"]], [theta])
             tank.setRealInputDerivatives([tv["motion.theta"]] * 2, [1, 2], [omega, alpha])
             tank.doStep(currentCommunicationPoint=t, communicationStepSize=step)
             (moment,) = tank.getReal([tv["moment.y"]])
+        ship.setReal([sv["tank.moment"]], [moment])
+        ship.doStep(currentCommunicationPoint=t, communicationStepSize=step)
+        theta, omega, alpha = ship.getReal(roll)
         rows.append((t + step, theta, omega, moment))
     for s in (ship, tank):
         if s is not None:

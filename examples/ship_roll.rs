@@ -1,7 +1,9 @@
-//! Couples ShipRoll.fmu and MpsTank.fmu with the Rust `fmi` crate: the ship's roll angle drives
-//! the tank's `motion.theta`, the tank's `moment.y` drives the ship's `tank.moment`. (The crate
-//! has no fmi2SetRealInputDerivatives, so the tank extrapolates the angle from its history; the
-//! fmpy master in examples/ship_roll.py passes the rate and acceleration as derivatives.)
+//! Couples ShipRoll.fmu and MpsTank.fmu with the Rust `fmi` crate, a sequential master under the
+//! FMI convention (a value set before `doStep(t, h)` is the input at t): each step the tank takes
+//! the ship's roll at t and steps, then the ship takes the tank's moment over [t, t + h] and
+//! steps. (The crate has no fmi2SetRealInputDerivatives, so the tank extrapolates the angle from
+//! its history; the fmpy master in examples/ship_roll.py passes the rate and acceleration as
+//! derivatives.)
 //!
 //! `scripts/build-fmu && cargo run --release --example ship_roll -- [stop s] [depth m] [wave moment N m]`
 
@@ -63,19 +65,21 @@ fn main() {
     start(&mut ship, &ship_start);
     start(&mut tank, &[(vr(&tank_fmu, "fluid.depth"), depth)]);
     let steps = (stop / h).round() as usize;
-    let (mut moment, mut late) = (0.0, Vec::new());
+    let mut late = Vec::new();
+    // The ship's roll at the start of each step (after initialisation: at t = 0).
+    let mut roll = [0.0; 3];
+    ship.get_real(&[s_theta, s_omega, s_alpha], &mut roll)
+        .expect("roll");
     for k in 0..steps {
         let t = k as f64 * h;
-        ship.set_real(&[s_moment], &[moment]).expect("set moment");
-        ship.do_step(t, h, true).expect("ship step");
-        let mut roll = [0.0; 3];
-        ship.get_real(&[s_theta, s_omega, s_alpha], &mut roll)
-            .expect("roll");
         tank.set_real(&[t_theta], &[roll[0]]).expect("set theta");
         tank.do_step(t, h, true).expect("tank step");
-        let mut m = [0.0];
-        tank.get_real(&[t_moment], &mut m).expect("moment");
-        moment = m[0];
+        let mut moment = [0.0];
+        tank.get_real(&[t_moment], &mut moment).expect("moment");
+        ship.set_real(&[s_moment], &moment).expect("set moment");
+        ship.do_step(t, h, true).expect("ship step");
+        ship.get_real(&[s_theta, s_omega, s_alpha], &mut roll)
+            .expect("roll");
         if k >= 3 * steps / 4 {
             late.push(roll[0]);
         }

@@ -369,6 +369,9 @@
     <ScalarVariable name="frozen.moment.y" valueReference="392" description="moment.y of the liquid as a rigid mass moving with the tank (mean over the step); moment.y minus it is the sloshing&apos;s" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
+    <ScalarVariable name="linear.damping_ratio" valueReference="362" description="Damping ratio of the linear model&apos;s first mode as used (the laminar estimate unless linear.damping is set; 0 for particles, which damp by their dynamics)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
     <ScalarVariable name="fluid.mass" valueReference="360" description="Fluid mass the model carries, for tank.breadth (density x filled area x breadth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
@@ -458,6 +461,7 @@
       <Unknown index="109"/>
       <Unknown index="110"/>
       <Unknown index="111"/>
+      <Unknown index="112"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="53"/>
@@ -519,6 +523,7 @@
       <Unknown index="109"/>
       <Unknown index="110"/>
       <Unknown index="111"/>
+      <Unknown index="112"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -31,6 +31,9 @@ pub enum Quantity {
     Steepness,
     /// Sub-steps of the advance.
     Substeps,
+    /// The damping ratio of the first sloshing mode the model takes (0 for a model that damps
+    /// by its own dynamics, as the particles do).
+    FirstModeDamping,
     /// Particle-model diagnostics (0 for a model without particles).
     FluidParticles,
     PpeIterations,

@@ -21,6 +21,7 @@ mod kernels;
 mod physics;
 pub mod potential;
 mod state;
+pub mod transfer;
 
 use crate::mps::Vec2;
 use crate::mps::kinematics::{TankKinematics, TankMotion};

@@ -37,6 +37,7 @@ impl TankPhysics for ModalTank {
             Quantity::GaugeElevation(k) => self.elevation_with(&self.gauge_shapes[k]),
             Quantity::Steepness => self.steepness,
             Quantity::Substeps => self.substeps as f64,
+            Quantity::FirstModeDamping => self.damping[0],
             Quantity::FluidParticles
             | Quantity::PpeIterations
             | Quantity::WallContacts

@@ -80,6 +80,7 @@ impl TankPhysics for ParticleTank {
             Quantity::GaugeElevation(k) => m.gauge_elevation[k],
             Quantity::Steepness => self.steepness,
             Quantity::Substeps => r.substeps as f64,
+            Quantity::FirstModeDamping => 0.0,
             Quantity::FluidParticles => m.fluid_inside as f64,
             Quantity::PpeIterations => r.ppe_iterations as f64,
             Quantity::WallContacts => r.wall_contacts as f64,

@@ -72,7 +72,9 @@ def test_linear_model_at_rest_and_under_derivatives():
         assert fz == pytest.approx(-mass * 9.81, rel=1e-9)
         assert mass == pytest.approx(1000 * L * H * B, rel=1e-12)
         assert s.getInteger([vr["solver.fluid_particles"]]) == [0]
-        p1, z1 = s.getReal([vr["sensor[1].p"], vr["sensor[1].z"]])
+        # Sensor 1 at its default place, 1/12 of the 0.6 m tank's height up the left wall.
+        (p1,) = s.getReal([vr["sensor[1].p"]])
+        z1 = 0.6 / 12
         assert p1 == pytest.approx(1000 * 9.81 * (H - z1), rel=1e-9)
     finally:
         s.terminate()

@@ -1,6 +1,7 @@
 """ShipRoll.fmu (the second model of the same FMI layer): forced roll against the analytic
 steady amplitude, and a short coupled run with MpsTank through fmpy's FMU2Slave."""
 import math
+import sys
 import os
 
 import numpy as np
@@ -40,16 +41,19 @@ def slave(path, name):
 def test_coupled_ship_and_tank_run():
     ship, sv = slave(SHIP, "ship")
     tank, tv = slave(TANK, "tank")
-    h, moment, thetas = 0.01, 0.0, []
+    h, thetas = 0.01, []
+    roll = [sv["roll.theta"], sv["roll.omega"], sv["roll.alpha"]]
+    theta, omega, alpha = ship.getReal(roll)
     for k in range(100):
         t = k * h
-        ship.setReal([sv["tank.moment"]], [moment])
-        ship.doStep(currentCommunicationPoint=t, communicationStepSize=h)
-        theta, omega, alpha = ship.getReal([sv["roll.theta"], sv["roll.omega"], sv["roll.alpha"]])
+        # The FMI convention: inputs set before doStep(t, h) are the inputs at t.
         tank.setReal([tv["motion.theta"]], [theta])
         tank.setRealInputDerivatives([tv["motion.theta"], tv["motion.theta"]], [1, 2], [omega, alpha])
         tank.doStep(currentCommunicationPoint=t, communicationStepSize=h)
         (moment,) = tank.getReal([tv["moment.y"]])
+        ship.setReal([sv["tank.moment"]], [moment])
+        ship.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        theta, omega, alpha = ship.getReal(roll)
         thetas.append(theta)
     assert tank.getBoolean([tv["solver.healthy"]]) == [True]
     assert np.all(np.isfinite(thetas)) and max(abs(x) for x in thetas) > 0
@@ -68,6 +72,45 @@ def test_coupling_example_runs(tmp_path):
                        capture_output=True, text=True, check=True)
     assert "roll amplitude" in r.stdout
     assert len(out.read_text().splitlines()) == 31
+
+
+def test_the_coupling_example_passes_the_roll_at_the_step_start():
+    """examples/ship_roll.py under the FMI convention: the tank's moment after each step is the
+    mean over that step of the quasi-static moment of the ship's roll, to well within what a
+    one-step shift of the roll changes it by. A slow roll (a 20 s free oscillation of a massive
+    ship that the tank's moment hardly moves) of a small linear tank (first sloshing period 0.65
+    s), 50 ms steps."""
+    sys.path.insert(0, os.path.join(HERE, "..", "..", "examples"))
+    from ship_roll import couple
+
+    length, depth, breadth, period, step = 0.3, 0.15, 0.1, 20.0, 0.05
+    inertia = 1e6
+    ship = {"ship.inertia": inertia, "ship.added_inertia": 0.0, "ship.damping": 0.0,
+            "ship.restoring": inertia * (2 * math.pi / period) ** 2, "roll.theta0": 0.03}
+    tank = {"solver.model": 1, "tank.length": length, "tank.height": 2 * depth, "tank.breadth": breadth}
+    rows = couple(stop=10.0, step=step, depth=depth, wave_moment=0.0, ship=ship, tank=tank)
+    weight = 1000.0 * 9.81 * length * depth * breadth
+
+    def quasi_static(theta):
+        tn = math.tan(theta)
+        arm_x = -tn * length ** 2 / (12 * depth)
+        arm_z = depth / 2 + tn * tn * length ** 2 / (24 * depth)
+        return arm_x * (-weight * math.cos(theta)) - arm_z * (-weight * math.sin(theta))
+
+    thetas = [0.03] + [r[1] for r in rows]  # the roll at each step's start, then at its end
+    errors, shifts = [], []
+    for k, (_, _, _, moment) in enumerate(rows[2:-2], start=2):
+        # The mean over [t_k, t_k+1] of the quasi-static moment (Simpson with the mid-step roll
+        # from the neighbours), and the same one step later.
+        mean = lambda a, b, c: (quasi_static(a) + 4 * quasi_static(b) + quasi_static(c)) / 6
+        mid = lambda j: (-thetas[j - 1] + 9 * thetas[j] + 9 * thetas[j + 1] - thetas[j + 2]) / 16
+        want = mean(thetas[k], mid(k), thetas[k + 1])
+        errors.append(abs(moment - want))
+        shifts.append(abs(mean(thetas[k + 1], mid(k + 1), thetas[k + 2]) - want))
+    shift = max(shifts)
+    assert shift > 0.002, shift
+    print(f"largest error {max(errors):.5f} N m, a one-step shift {shift:.5f} N m")
+    assert max(errors) < 0.3 * shift, (max(errors), shift)
 
 
 # The three-master comparison runs 4 s and compares the roll amplitude over the last second,

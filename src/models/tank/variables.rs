@@ -459,6 +459,14 @@ fn outputs() -> Vec<D> {
             |m, _| m.frozen_liquid().1,
         ),
         D::output(
+            "linear.damping_ratio",
+            362,
+            "1",
+            "Damping ratio of the linear model's first mode as used (the laminar estimate unless \
+             linear.damping is set; 0 for particles, which damp by their dynamics)",
+            measured!(Quantity::FirstModeDamping),
+        ),
+        D::output(
             "fluid.mass",
             360,
             "kg",
