@@ -62,3 +62,4 @@ pub mod mps;
 pub mod physics;
 pub mod state_bytes;
 pub mod study;
+pub mod tank;

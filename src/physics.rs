@@ -4,8 +4,8 @@
 //! ([`crate::modal`]) both take the same scene and kinematics, so a master switches fidelity by
 //! one parameter and everything above this trait is shared.
 
-use crate::mps::kinematics::{TankKinematics, TankMotion};
-use crate::mps::{SceneConfig, Vec2};
+use crate::tank::kinematics::{TankKinematics, TankMotion};
+use crate::tank::{CarriedFluid, SceneConfig, Vec2};
 use std::error::Error;
 
 /// A failure of a model, with the model's own diagnosis as its text.
@@ -45,6 +45,8 @@ pub enum Quantity {
 /// A tank model behind the FMU.
 pub trait TankPhysics: Send {
     fn scene(&self) -> &SceneConfig;
+    /// The fluid the model carries: its fill's length and its mass.
+    fn carried_fluid(&self) -> CarriedFluid;
     fn kinematics(&self) -> TankKinematics;
     /// Resets the clock (before the first advance).
     fn set_start_time(&mut self, t0: f64);
@@ -71,14 +73,17 @@ pub fn run_up_steepness(left: f64, right: f64, length: f64, depth: f64) -> f64 {
 pub const STEEPNESS_LIMIT: f64 = 0.1;
 
 /// Force of the liquid on the tank (tank frame) and its moment about the pivot (positive as
-/// theta) if the liquid were frozen in the tank as it was filled, a rigid body moving with the
+/// theta) if the `fluid` were frozen in the tank as it was filled, a rigid body moving with the
 /// tank at `kin`: -m (a_G - g) and -(m r_G x (a_G - g) + I_G alpha), with G the fill's centroid,
 /// r_G its arm from the pivot and I_G its moment of inertia, all for the tank's breadth. What a
 /// ship model that carries the liquid as a rigid mass already counts: the rest of the totals
 /// is the sloshing's.
-pub fn frozen_liquid_loads(scene: &SceneConfig, kin: &TankKinematics) -> (Vec2, f64) {
-    let (length, depth) = (scene.effective_column(), scene.fluid_depth);
-    let mass = scene.fluid_mass();
+pub fn frozen_liquid_loads(
+    scene: &SceneConfig,
+    fluid: CarriedFluid,
+    kin: &TankKinematics,
+) -> (Vec2, f64) {
+    let (length, depth, mass) = (fluid.length, scene.fluid_depth, fluid.mass);
     let centroid = Vec2::new(0.5 * length, 0.5 * depth);
     let inertia = mass * (length * length + depth * depth) / 12.0;
     let arm = kin.rotate_to_inertial(centroid - scene.pivot);
@@ -92,18 +97,19 @@ pub fn frozen_liquid_loads(scene: &SceneConfig, kin: &TankKinematics) -> (Vec2, 
 /// intervals), as the models' force and moment are; at `t0` alone for an empty interval.
 pub fn frozen_liquid_mean(
     scene: &SceneConfig,
+    fluid: CarriedFluid,
     motion: &dyn TankMotion,
     t0: f64,
     t1: f64,
 ) -> (Vec2, f64) {
     if t1 <= t0 {
-        return frozen_liquid_loads(scene, &motion.kinematics(t0));
+        return frozen_liquid_loads(scene, fluid, &motion.kinematics(t0));
     }
     let weights = [1.0, 4.0, 2.0, 4.0, 1.0];
     let (mut force, mut moment) = (Vec2::zeros(), 0.0);
     for (i, w) in weights.iter().enumerate() {
         let t = t0 + (t1 - t0) * i as f64 / 4.0;
-        let (f, m) = frozen_liquid_loads(scene, &motion.kinematics(t));
+        let (f, m) = frozen_liquid_loads(scene, fluid, &motion.kinematics(t));
         force += f * *w;
         moment += m * w;
     }
@@ -113,7 +119,7 @@ pub fn frozen_liquid_mean(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::mps::TankPose;
+    use crate::tank::kinematics::TankPose;
 
     #[test]
     fn a_frozen_fill_tilted_and_held_weighs_on_its_pivot_by_its_centroids_arm() {
@@ -127,8 +133,12 @@ mod tests {
             pose: TankPose::new(0.0, 0.0, theta),
             ..Default::default()
         };
-        let weight = scene.fluid_mass() * scene.gravity;
-        let (f, m) = frozen_liquid_loads(&scene, &held);
+        let fluid = CarriedFluid {
+            length: 1.0,
+            mass: 1000.0 * 0.3 * 0.1,
+        };
+        let weight = fluid.mass * scene.gravity;
+        let (f, m) = frozen_liquid_loads(&scene, fluid, &held);
         // The centroid 0.15 m above the pivot swings to x = -0.15 sin(theta): the weight there
         // turns the tank the way theta does.
         assert!((m - weight * 0.15 * theta.sin()).abs() < 1e-9 * weight);
@@ -140,7 +150,7 @@ mod tests {
             acceleration: TankPose::new(0.981, 0.0, 0.0),
             ..Default::default()
         };
-        let (f, m) = frozen_liquid_loads(&scene, &pushed);
+        let (f, m) = frozen_liquid_loads(&scene, fluid, &pushed);
         assert!((f.x + 0.1 * weight).abs() < 1e-9 * weight && (f.y + weight).abs() < 1e-9 * weight);
         assert!((m - 0.1 * weight * 0.15).abs() < 1e-9 * weight, "{m}");
         // Spun up about the centroid's own height: the inertia resists.
@@ -152,20 +162,24 @@ mod tests {
             acceleration: TankPose::new(0.0, 0.0, 2.0),
             ..Default::default()
         };
-        let (_, m) = frozen_liquid_loads(&centred, &spun);
-        let inertia = scene.fluid_mass() * (1.0 + 0.09) / 12.0;
+        let (_, m) = frozen_liquid_loads(&centred, fluid, &spun);
+        let inertia = fluid.mass * (1.0 + 0.09) / 12.0;
         assert!((m + 2.0 * inertia).abs() < 1e-9 * inertia);
     }
 
     #[test]
     fn the_step_mean_of_a_held_pose_is_its_value() {
         let scene = SceneConfig::default();
+        let fluid = CarriedFluid {
+            length: 1.0,
+            mass: 30.0,
+        };
         let tilt = |_t: f64| TankKinematics {
             pose: TankPose::new(0.0, 0.0, 0.1),
             ..Default::default()
         };
-        let held = frozen_liquid_loads(&scene, &tilt(0.0));
-        let mean = frozen_liquid_mean(&scene, &tilt, 0.0, 0.05);
+        let held = frozen_liquid_loads(&scene, fluid, &tilt(0.0));
+        let mean = frozen_liquid_mean(&scene, fluid, &tilt, 0.0, 0.05);
         assert!((mean.0 - held.0).norm() < 1e-12 && (mean.1 - held.1).abs() < 1e-12);
     }
 }

@@ -132,3 +132,19 @@ fn every_unit_used_is_declared() {
         }
     }
 }
+
+/// A master's GUI shows each description: what the variable is, its unit and range and a
+/// pointer to the docs, in at most 200 characters (essays belong in the docs).
+#[test]
+fn every_variable_description_is_short() {
+    for info in [tank::model_info(), ship_roll::model_info()] {
+        for v in &info.variables {
+            assert!(
+                v.description.chars().count() <= 200,
+                "{}: {} characters",
+                v.name,
+                v.description.chars().count()
+            );
+        }
+    }
+}

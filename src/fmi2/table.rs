@@ -95,16 +95,18 @@ impl<M> Declared<M> {
         Self::new(name, vr, Causality::Parameter, None, description, access)
     }
 
-    /// A Real input.
+    /// A Real input: as a parameter, but set by the master at every step.
     pub fn input(
         name: &'static str,
         vr: u32,
         unit: &'static str,
         description: &'static str,
-        (get, set): (Getter<M, f64>, Setter<M, f64>),
+        access: (Getter<M, f64>, Setter<M, f64>),
     ) -> Self {
-        let access = Access::Real(get, Some(set));
-        Self::new(name, vr, Causality::Input, Some(unit), description, access)
+        Self {
+            causality: Causality::Input,
+            ..Self::parameter(name, vr, unit, description, access)
+        }
     }
 
     /// A Real output.

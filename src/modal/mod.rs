@@ -23,12 +23,11 @@ pub mod potential;
 mod state;
 pub mod transfer;
 
-use crate::mps::Vec2;
-use crate::mps::kinematics::{TankKinematics, TankMotion};
-use crate::mps::scene::{SceneConfig, SceneError};
 #[cfg(doc)]
 use crate::physics::STEEPNESS_LIMIT;
 use crate::physics::run_up_steepness;
+use crate::tank::kinematics::{TankKinematics, TankMotion};
+use crate::tank::{SceneConfig, SceneError, Vec2};
 use kernels::{Rotation, StepMap, dot, dot3, step_modes, sum_lanes};
 use potential::{Basin, Load, Mode};
 use std::fmt;
@@ -731,7 +730,7 @@ impl ModalTank {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::mps::kinematics::{AtRest, Harmonic, TankPose};
+    use crate::tank::kinematics::{AtRest, Harmonic, TankPose};
     use std::f64::consts::PI;
 
     fn tank(l: f64, h: f64, pivot: Vec2, damping: Option<f64>) -> ModalTank {
@@ -760,7 +759,7 @@ mod tests {
     fn at_rest_the_tank_carries_the_weight_and_its_moment() {
         let t = tank(1.0, 0.3, Vec2::new(0.3, 0.1), None);
         let sc = t.scene().clone();
-        let weight = sc.fluid_mass() * sc.gravity;
+        let weight = sc.fill_mass() * sc.gravity;
         let (f, m) = t.force_and_moment();
         // The weight acts at the centre of the fill, 0.2 m right of the pivot.
         let weight_moment = -weight * (0.5 * sc.tank_length - sc.pivot.x);
@@ -830,7 +829,7 @@ mod tests {
             fx += f.x / steps as f64;
             fz += f.y / steps as f64;
         }
-        let m = sc.fluid_mass();
+        let m = sc.fill_mass();
         assert!((fx + m * a).abs() < 1e-3 * m * a, "{fx} vs {}", -m * a);
         assert!((fz + m * sc.gravity).abs() < 1e-3 * m * sc.gravity, "{fz}");
     }

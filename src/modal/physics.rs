@@ -1,13 +1,21 @@
 //! The linear model behind the FMU's model trait.
 
 use super::{ModalTank, Sample};
-use crate::mps::SceneConfig;
-use crate::mps::kinematics::{TankKinematics, TankMotion};
 use crate::physics::{PhysicsError, Quantity, TankPhysics};
+use crate::tank::kinematics::{TankKinematics, TankMotion};
+use crate::tank::{CarriedFluid, SceneConfig};
 
 impl TankPhysics for ModalTank {
     fn scene(&self) -> &SceneConfig {
         &self.scene
+    }
+
+    /// The whole tank's fill, exactly (the linear model takes no dam break).
+    fn carried_fluid(&self) -> CarriedFluid {
+        CarriedFluid {
+            length: self.scene.fill_length(),
+            mass: self.scene.fill_mass(),
+        }
     }
 
     fn kinematics(&self) -> TankKinematics {

@@ -101,7 +101,8 @@ impl ModalTank {
         };
         let head = take(5);
         let poses = take(9);
-        let pose = |i: usize| crate::mps::TankPose::new(poses[i], poses[i + 1], poses[i + 2]);
+        let pose =
+            |i: usize| crate::tank::kinematics::TankPose::new(poses[i], poses[i + 1], poses[i + 2]);
         self.kinematics = TankKinematics {
             pose: pose(0),
             velocity: pose(3),

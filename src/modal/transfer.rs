@@ -84,8 +84,9 @@ impl ModalTank {
 mod tests {
     use super::*;
     use crate::modal::ModalSettings;
-    use crate::mps::kinematics::{Harmonic, TankMotion};
-    use crate::mps::{SceneConfig, TankPose, Vec2};
+    use crate::tank::kinematics::TankPose;
+    use crate::tank::kinematics::{Harmonic, TankMotion};
+    use crate::tank::{SceneConfig, Vec2};
 
     /// The steady amplitude and phase at omega of `signal` sampled at `times`, by least squares
     /// on sin and cos.

@@ -1,8 +1,8 @@
-//! The MPS physics core: scene -> particles -> steps -> measurements. No FMI in here.
+//! The MPS physics core: the tank's description (`crate::tank`) and a spacing -> particles ->
+//! steps -> measurements. No FMI in here.
 
 pub mod error;
 pub mod kernel;
-pub mod kinematics;
 pub mod measure;
 pub mod neighbours;
 pub mod operators;
@@ -25,8 +25,7 @@ pub use scene::{SceneConfig, SceneError};
 pub use scheme::{PressureScheme, SchemeOptions};
 pub use solver::{AdvanceReport, Solver, SolverSettings, StepProfile};
 
-/// 2D vectors in the (x, z) plane: x along the tank bottom, z up.
-pub type Vec2 = nalgebra::Vector2<f64>;
+pub use crate::tank::{Vec2, kinematics};
 
 /// Number of space dimensions of the model.
 pub const DIM: usize = 2;

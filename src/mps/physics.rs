@@ -6,6 +6,7 @@ use super::solver::Solver;
 use crate::mps::SceneConfig;
 use crate::mps::kinematics::{TankKinematics, TankMotion};
 use crate::physics::{PhysicsError, Quantity, TankPhysics, run_up_steepness};
+use crate::tank::CarriedFluid;
 
 /// A particle solver with the measurements of its state.
 pub struct ParticleTank {
@@ -43,6 +44,15 @@ impl ParticleTank {
 }
 
 impl TankPhysics for ParticleTank {
+    /// The fill as the lattice carries it.
+    fn carried_fluid(&self) -> CarriedFluid {
+        let sc = self.solver.scene();
+        CarriedFluid {
+            length: sc.effective_column(),
+            mass: sc.fluid_mass(),
+        }
+    }
+
     fn scene(&self) -> &SceneConfig {
         self.solver.scene()
     }

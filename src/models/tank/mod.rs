@@ -133,9 +133,10 @@ impl MpsTank {
         let Some(physics) = &self.physics else {
             return (Vec2::zeros(), 0.0);
         };
+        let (scene, fluid) = (physics.scene(), physics.carried_fluid());
         match &self.last_motion {
-            Some(m) => frozen_liquid_mean(physics.scene(), m, m.t0, m.t0 + m.h),
-            None => frozen_liquid_loads(physics.scene(), &physics.kinematics()),
+            Some(m) => frozen_liquid_mean(scene, fluid, m, m.t0, m.t0 + m.h),
+            None => frozen_liquid_loads(scene, fluid, &physics.kinematics()),
         }
     }
 

@@ -471,7 +471,7 @@ fn outputs() -> Vec<D> {
             360,
             "kg",
             "Fluid mass the model carries, for tank.breadth (density x filled area x breadth)",
-            |m, _| m.physics.as_ref().map_or(0.0, |p| p.scene().fluid_mass()),
+            |m, _| m.physics.as_ref().map_or(0.0, |p| p.carried_fluid().mass),
         ),
         D::output(
             "wave.steepness",

@@ -1,0 +1,290 @@
+//! The tank, for every model: its inner geometry, its fluid, the pivot it rolls about, the probes
+//! on its walls and in its liquid ([`SceneConfig`]), and how it moves ([`kinematics`]). The
+//! particle, linear and shallow-water models each take this description; none of them knows
+//! another.
+
+pub mod kinematics;
+
+use std::fmt;
+
+/// 2D vectors in the (x, z) plane: x along the tank bottom, z up.
+pub type Vec2 = nalgebra::Vector2<f64>;
+
+/// The probes a tank gets where none are placed: they follow the tank's size, so that a scene
+/// that changes only the tank has sensors on its walls and gauges inside it.
+pub mod default_probes {
+    use super::Vec2;
+
+    /// Sensors: four up each side wall (the first four on the left, the next on the right).
+    pub const SENSORS: usize = 8;
+    /// Their heights as fractions of the tank height (0.05, 0.15, 0.25, 0.45 m in a 0.6 m
+    /// tank).
+    pub const SENSOR_Z_FRACTION: [f64; 4] = [1.0 / 12.0, 0.25, 5.0 / 12.0, 0.75];
+    /// Gauges, as fractions of the tank length.
+    pub const GAUGE_X_FRACTION: [f64; 4] = [0.05, 0.35, 0.65, 0.95];
+
+    /// Default sensor k (0-based) of a tank of the given length and height.
+    pub fn sensor(k: usize, length: f64, height: f64) -> Vec2 {
+        let x = if k < SENSORS / 2 { 0.0 } else { length };
+        Vec2::new(x, SENSOR_Z_FRACTION[k % 4] * height)
+    }
+
+    /// Default gauge k (0-based) of a tank of the given length.
+    pub fn gauge(k: usize, length: f64) -> f64 {
+        GAUGE_X_FRACTION[k] * length
+    }
+
+    pub fn sensors(length: f64, height: f64) -> Vec<Vec2> {
+        (0..SENSORS).map(|k| sensor(k, length, height)).collect()
+    }
+
+    pub fn gauges(length: f64) -> Vec<f64> {
+        (0..GAUGE_X_FRACTION.len())
+            .map(|k| gauge(k, length))
+            .collect()
+    }
+}
+
+/// The physical scene. All lengths in metres, tank frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SceneConfig {
+    pub tank_length: f64,
+    pub tank_height: f64,
+    /// Out-of-plane breadth \[m\]: forces and moments are for this breadth.
+    pub tank_breadth: f64,
+    /// Fill depth \[m\].
+    pub fluid_depth: f64,
+    /// Length of the fluid column from the left wall \[m\]; 0 means the whole tank length.
+    pub column_length: f64,
+    /// Density [kg/m3].
+    pub density: f64,
+    /// Kinematic viscosity [m2/s].
+    pub viscosity: f64,
+    /// Gravitational acceleration [m/s2], acting along inertial -z.
+    pub gravity: f64,
+    /// Pivot of the rotation, tank frame \[m\].
+    pub pivot: Vec2,
+    /// Initial particle spacing l0 \[m\]: the particle model's resolution (the other models have
+    /// their own); it also sets the tolerance of "on a wall".
+    pub spacing: f64,
+    /// Wall pressure sensors, tank frame, each on a wall.
+    pub sensors: Vec<Vec2>,
+    /// Size of each sensor's face along its wall \[m\] (a transducer's diameter), by sensor
+    /// index; a missing entry or 0 means one wall spacing (`mps::sensor`).
+    pub sensor_sizes: Vec<f64>,
+    /// Free-surface gauges: x positions in the tank frame.
+    pub gauges: Vec<f64>,
+}
+
+impl Default for SceneConfig {
+    /// A 1 m x 0.6 m tank filled to 0.3 m with water, 0.02 m particles.
+    fn default() -> Self {
+        Self {
+            tank_length: 1.0,
+            tank_height: 0.6,
+            tank_breadth: 0.1,
+            fluid_depth: 0.3,
+            column_length: 0.0,
+            density: 1000.0,
+            viscosity: 1.0e-6,
+            gravity: 9.81,
+            pivot: Vec2::new(0.5, 0.0),
+            spacing: 0.02,
+            sensors: vec![Vec2::new(0.0, 0.1), Vec2::new(1.0, 0.1)],
+            sensor_sizes: vec![],
+            gauges: vec![0.05, 0.5, 0.95],
+        }
+    }
+}
+
+/// A scene parameter outside its allowed range.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SceneError {
+    /// Name of the offending parameter.
+    pub parameter: String,
+    /// What is wrong and what is allowed.
+    pub message: String,
+}
+
+impl fmt::Display for SceneError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.parameter, self.message)
+    }
+}
+
+impl std::error::Error for SceneError {}
+
+pub(crate) fn err(parameter: impl Into<String>, message: impl Into<String>) -> SceneError {
+    SceneError {
+        parameter: parameter.into(),
+        message: message.into(),
+    }
+}
+
+/// Which tank wall a sensor sits on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Wall {
+    Left,
+    Right,
+    Bottom,
+    Top,
+}
+
+impl Wall {
+    /// Its outward unit normal, tank frame.
+    pub fn outward_normal(self) -> Vec2 {
+        match self {
+            Wall::Left => Vec2::new(-1.0, 0.0),
+            Wall::Right => Vec2::new(1.0, 0.0),
+            Wall::Bottom => Vec2::new(0.0, -1.0),
+            Wall::Top => Vec2::new(0.0, 1.0),
+        }
+    }
+
+    /// The wall whose outward normal (tank frame) is `n`; None for a corner (zero normal).
+    pub fn of_normal(n: Vec2) -> Option<Wall> {
+        if n.x < -0.5 {
+            Some(Wall::Left)
+        } else if n.x > 0.5 {
+            Some(Wall::Right)
+        } else if n.y < -0.5 {
+            Some(Wall::Bottom)
+        } else if n.y > 0.5 {
+            Some(Wall::Top)
+        } else {
+            None
+        }
+    }
+}
+
+impl SceneConfig {
+    /// The fill's length along the bottom \[m\]: the column's, or the whole tank's.
+    pub fn fill_length(&self) -> f64 {
+        if self.column_length > 0.0 {
+            self.column_length
+        } else {
+            self.tank_length
+        }
+    }
+
+    /// The fill's mass \[kg\] for the tank's breadth, exactly as set.
+    pub fn fill_mass(&self) -> f64 {
+        self.density * self.fill_length() * self.fluid_depth * self.tank_breadth
+    }
+
+    /// Checks the tank, the fill, the pivot and the probes, whatever model fills the tank.
+    pub fn validate_geometry(&self) -> Result<(), SceneError> {
+        let positive = |name: &str, v: f64| {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(err(name, format!("must be a finite number > 0, got {v}")))
+            }
+        };
+        positive("tank.length", self.tank_length)?;
+        positive("tank.height", self.tank_height)?;
+        positive("tank.breadth", self.tank_breadth)?;
+        positive("fluid.density", self.density)?;
+        positive("gravity", self.gravity)?;
+        if !(self.viscosity.is_finite() && self.viscosity >= 0.0) {
+            return Err(err(
+                "fluid.viscosity",
+                format!("must be >= 0, got {}", self.viscosity),
+            ));
+        }
+        if !(self.fluid_depth.is_finite()
+            && self.fluid_depth > 0.0
+            && self.fluid_depth <= self.tank_height + 1e-12)
+        {
+            return Err(err(
+                "fluid.depth",
+                format!(
+                    "must be in (0, tank.height = {}], got {}",
+                    self.tank_height, self.fluid_depth
+                ),
+            ));
+        }
+        if !(self.column_length.is_finite()
+            && self.column_length >= 0.0
+            && self.column_length <= self.tank_length + 1e-12)
+        {
+            return Err(err(
+                "fluid.column_length",
+                format!(
+                    "must be in [0, tank.length = {}] (0 = whole length), got {}",
+                    self.tank_length, self.column_length
+                ),
+            ));
+        }
+        if !(self.pivot.x.is_finite() && self.pivot.y.is_finite()) {
+            return Err(err("pivot.x", "pivot coordinates must be finite"));
+        }
+        for (k, s) in self.sensors.iter().enumerate() {
+            if self.wall_of(*s).is_none() {
+                return Err(err(
+                    format!("sensor[{}]", k + 1),
+                    format!(
+                        "({}, {}) is not on a wall: need x = 0 or x = {} with 0 <= z <= {}, \
+                         or z = 0 or z = {} with 0 <= x <= {}",
+                        s.x,
+                        s.y,
+                        self.tank_length,
+                        self.tank_height,
+                        self.tank_height,
+                        self.tank_length
+                    ),
+                ));
+            }
+        }
+        for (k, size) in self.sensor_sizes.iter().enumerate() {
+            let longest = self.tank_length.max(self.tank_height);
+            if !(size.is_finite() && *size >= 0.0 && *size <= longest) {
+                return Err(err(
+                    format!("sensor[{}].size", k + 1),
+                    format!("must be in [0, {longest}] m (0 = one particle spacing), got {size}"),
+                ));
+            }
+        }
+        for (k, g) in self.gauges.iter().enumerate() {
+            if !(g.is_finite() && *g > 0.0 && *g < self.tank_length) {
+                return Err(err(
+                    format!("gauge[{}].x", k + 1),
+                    format!(
+                        "must lie inside the tank, 0 < x < {}, got {g}",
+                        self.tank_length
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// The wall a tank-frame point lies on, if any.
+    pub fn wall_of(&self, p: Vec2) -> Option<Wall> {
+        let tol = 1e-9 + 1e-6 * self.spacing;
+        if !(p.x.is_finite() && p.y.is_finite()) {
+            return None;
+        }
+        let on_z = p.y >= -tol && p.y <= self.tank_height + tol;
+        let on_x = p.x >= -tol && p.x <= self.tank_length + tol;
+        if p.x.abs() <= tol && on_z {
+            Some(Wall::Left)
+        } else if (p.x - self.tank_length).abs() <= tol && on_z {
+            Some(Wall::Right)
+        } else if p.y.abs() <= tol && on_x {
+            Some(Wall::Bottom)
+        } else if (p.y - self.tank_height).abs() <= tol && on_x {
+            Some(Wall::Top)
+        } else {
+            None
+        }
+    }
+}
+
+/// The fluid a model carries: the length of its fill along the bottom and its mass, for the
+/// tank's breadth (the particle model's lattice rounds a dam-break column to whole particles).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CarriedFluid {
+    pub length: f64,
+    pub mass: f64,
+}
