@@ -1,5 +1,5 @@
-//! One MPS sub-step (Koshizuka & Oka 1996, with the options of [`SchemeOptions`]), phase by
-//! phase:
+//! One MPS sub-step (Koshizuka & Oka 1996, with the options of
+//! [`SchemeOptions`](super::SchemeOptions)), phase by phase:
 //! 1. neighbour lists at the start positions, with a skin so they hold for the whole sub-step;
 //! 2. explicit prediction u* = u + dt (nu lap u + g), r* = r + dt u*; walls placed at t + dt from
 //!    the exact tank kinematics; the collision guard;
@@ -11,7 +11,7 @@
 //!    within the skin);
 //! 7. the force and moment on the tank.
 //!
-//! A sub-step reads the solver's state and returns a [`SubstepResult`]; the caller commits it.
+//! A sub-step reads the solver's state and returns a `SubstepResult`; the caller commits it.
 
 use super::error::SolverError;
 use super::kinematics::{TankKinematics, TankMotion};
