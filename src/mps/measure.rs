@@ -2,8 +2,8 @@
 //! moment of the fluid on the tank, free-surface elevation at gauges, and health numbers.
 
 use super::Vec2;
-use super::scene::Wall;
 use super::solver::Solver;
+use crate::tank::Outline;
 
 /// One snapshot of everything measurable.
 #[derive(Clone, Debug, PartialEq)]
@@ -41,20 +41,21 @@ impl Solver {
         }
     }
 
-    /// Pressure integrated over the wall: each wall-layer particle carries its spacing along
-    /// the wall x breadth of wall with outward normal n; the fluid pushes the wall along n. The
-    /// moment arm is the point on the wall surface, half a spacing inside the particle.
+    /// Pressure integrated over the wall: each wall-layer particle carries its patch of wall
+    /// (`WallPatch::length` x breadth) with outward normal n; the fluid pushes the wall along n.
+    /// The moment arm is the point on the wall surface in front of the particle.
     pub fn wall_force_and_moment(&self) -> (Vec2, f64) {
         let p = &self.particles;
         let sc = &self.scene;
         let (mut f, mut m) = (Vec2::zeros(), 0.0);
         for i in p.n_fluid..p.n_active() {
-            let nrm = p.wall_normal[i - p.n_fluid];
-            let Some(wall) = Wall::of_normal(nrm) else {
+            let patch = p.wall_patch[i - p.n_fluid];
+            if patch.length == 0.0 {
                 continue;
-            };
-            let fi = nrm * (p.pressure[i] * self.layout.along(wall) * sc.tank_breadth);
-            let arm = p.home(i) - nrm * (0.5 * self.layout.across(wall)) - sc.pivot;
+            }
+            let nrm = p.wall_normal[i - p.n_fluid];
+            let fi = nrm * (p.pressure[i] * patch.length * sc.tank_breadth);
+            let arm = p.home(i) - nrm * patch.depth - sc.pivot;
             f += fi;
             m += arm.x * fi.y - arm.y * fi.x;
         }
@@ -100,11 +101,13 @@ impl Solver {
         0.5 * self.particle_mass() * v2
     }
 
-    /// Fluid particles inside the tank (tolerance half a spacing).
+    /// Fluid particles inside the tank (tolerance half a spacing; in a shaped section, inside
+    /// its box and no deeper in a wall than the wall layer).
     pub fn fluid_inside(&self) -> usize {
         let p = &self.particles;
         let (kin, pivot, sc) = (&self.kinematics, self.scene.pivot, &self.scene);
         let tol = 0.5 * self.spacing();
+        let outline = self.outline.as_ref();
         p.position[..p.n_fluid]
             .iter()
             .map(|x| kin.to_tank(*x, pivot))
@@ -113,6 +116,7 @@ impl Solver {
                     && q.x <= sc.tank_length + tol
                     && q.y >= -tol
                     && q.y <= sc.tank_height + tol
+                    && outline.is_none_or(|o| !escaped(o, *q, 3.0 * tol))
             })
             .count()
     }
@@ -125,4 +129,10 @@ impl Solver {
             .map(|x| self.kinematics.to_tank(*x, self.scene.pivot))
             .collect()
     }
+}
+
+/// Whether a tank-frame point lies deeper than `depth` inside a wall or an internal of a shaped
+/// section: through the wall layer, which a fluid particle does not cross.
+pub(crate) fn escaped(outline: &Outline, q: Vec2, depth: f64) -> bool {
+    !outline.in_domain(q) && outline.nearest_edge(q).1 > depth
 }

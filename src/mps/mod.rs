@@ -13,6 +13,7 @@ pub mod physics;
 pub mod pressure;
 pub mod scene;
 pub mod scheme;
+pub mod section;
 pub mod sensor;
 pub mod solver;
 pub mod state;

@@ -36,6 +36,20 @@ pub struct Particles {
     /// Outward unit normal (tank frame) of each wall-layer particle; zero at corners, which
     /// represent no wall area.
     pub wall_normal: Vec<Vec2>,
+    /// The piece of wall surface each wall-layer particle stands for.
+    pub wall_patch: Vec<WallPatch>,
+}
+
+/// The wall surface a wall-layer particle stands for: its pressure acts on `length` of wall
+/// (times the breadth), `depth` in front of it.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct WallPatch {
+    /// The wall's edge: the rectangle's wall (`Wall as usize`) or the outline's edge index.
+    pub edge: u32,
+    /// Length of wall surface \[m\]; 0 at a corner of the rectangle, which stands for none.
+    pub length: f64,
+    /// Distance from the wall surface to the particle, behind the surface \[m\].
+    pub depth: f64,
 }
 
 impl Particles {

@@ -14,7 +14,8 @@
 //! wall layer's own lacks 0.2 % at 3.1 l0, see `scheme::KERNEL_RADIUS_RANGE`).
 
 use super::Vec2;
-use super::particles::Particles;
+use super::particles::{Particles, WallPatch};
+use super::section;
 use crate::tank::err;
 pub use crate::tank::{SceneConfig, SceneError, Wall, default_probes};
 
@@ -122,6 +123,11 @@ impl<'a> ParticleScene<'a> {
     /// Fluid mass \[kg\] for the tank breadth: what the particles carry.
     pub fn fluid_mass(&self) -> f64 {
         let tank = self.tank;
+        if let Some(Ok(outline)) = tank.outline() {
+            let lay = self.layout();
+            let count = section::fluid_count(tank, &outline, &lay) as f64;
+            return count * lay.dx * lay.dz * tank.tank_breadth * tank.density;
+        }
         self.effective_column() * tank.fluid_depth * tank.tank_breadth * tank.density
     }
 
@@ -170,7 +176,7 @@ impl<'a> ParticleScene<'a> {
                 ));
             }
         }
-        let count = self.particle_count();
+        let count = self.box_particle_count();
         if count > MAX_PARTICLES {
             return Err(err(
                 "particle.spacing",
@@ -185,6 +191,15 @@ impl<'a> ParticleScene<'a> {
 
     /// Total particle count the scene builds (fluid, wall and dummy).
     pub fn particle_count(&self) -> usize {
+        if let Some(Ok(_)) = self.tank.outline() {
+            return self.build_particles().len();
+        }
+        self.box_particle_count()
+    }
+
+    /// The particle count of the tank's box: the rectangle's, and at most that of any section
+    /// in the box.
+    fn box_particle_count(&self) -> usize {
         let lay = self.layout();
         let (nx, nz) = (lay.columns as f64, lay.wall_rows as f64);
         let fluid = (lay.fluid_columns * lay.layers) as f64;
@@ -195,6 +210,14 @@ impl<'a> ParticleScene<'a> {
 
     /// Builds the particles at rest in the tank frame (the solver then places them by the pose).
     pub fn build_particles(&self) -> Particles {
+        match self.tank.outline() {
+            Some(Ok(outline)) => section::build(self.tank, &outline, &self.layout()),
+            _ => self.build_rectangle(),
+        }
+    }
+
+    /// The rectangle's particles: fluid on the lattice, walls on a tensor grid.
+    fn build_rectangle(&self) -> Particles {
         let lat = self.layout();
         let (nx, nz) = (lat.columns, lat.wall_rows);
         let h = self.tank.tank_height;
@@ -241,6 +264,7 @@ impl<'a> ParticleScene<'a> {
         };
         let mut boundary_home = Vec::new();
         let mut wall_normal = Vec::new();
+        let mut wall_patch = Vec::new();
         let reach = 1 + DUMMY_LAYERS;
         for layer in 1..=reach {
             for k in -reach..nz + reach {
@@ -257,6 +281,14 @@ impl<'a> ParticleScene<'a> {
                             _ => Vec2::zeros(),
                         };
                         wall_normal.push(n);
+                        wall_patch.push(match Wall::of_normal(n) {
+                            Some(w) => WallPatch {
+                                edge: w as u32,
+                                length: lat.along(w),
+                                depth: 0.5 * lat.across(w),
+                            },
+                            None => WallPatch::default(),
+                        });
                     }
                 }
             }
@@ -273,6 +305,7 @@ impl<'a> ParticleScene<'a> {
             n_wall,
             boundary_home,
             wall_normal,
+            wall_patch,
         }
     }
 }

@@ -20,6 +20,7 @@ use super::Vec2;
 use super::kinematics::TankKinematics;
 use super::particles::Particles;
 use super::scene::{ParticleLayout, SceneConfig, Wall};
+use crate::tank::Outline;
 
 /// One sensor: where it is and which wall particles it reads.
 #[derive(Clone, Debug, PartialEq)]
@@ -32,6 +33,9 @@ pub struct Sensor {
     pub depth: f64,
     /// Wall-layer particles under the face and their weights (summing to 1).
     pub taps: Vec<(u32, f64)>,
+    /// Each tap's own distance behind the wall surface \[m\] on a shaped section's staircase
+    /// wall; empty where every tap lies at `depth`.
+    pub tap_depth: Vec<f64>,
 }
 
 /// Integral of the unit hat max(0, 1 - |x|) from -infinity to x.
@@ -62,7 +66,17 @@ fn face_weight(offset: f64, spacing: f64, width: f64) -> f64 {
 impl Sensor {
     /// The sensors of a scene, each with the face size the scene gives it (one wall spacing where
     /// it gives none). Points not on a wall read nothing (validation refuses them before).
-    pub fn place_all(scene: &SceneConfig, layout: &ParticleLayout, p: &Particles) -> Vec<Sensor> {
+    pub fn place_all(
+        scene: &SceneConfig,
+        layout: &ParticleLayout,
+        p: &Particles,
+        outline: Option<&Outline>,
+    ) -> Vec<Sensor> {
+        if let Some(o) = outline {
+            return (0..scene.sensors.len())
+                .map(|k| Self::on_edge(scene, layout, p, o, k))
+                .collect();
+        }
         scene
             .sensors
             .iter()
@@ -100,9 +114,68 @@ impl Sensor {
                     normal,
                     depth,
                     taps,
+                    tap_depth: vec![],
                 }
             })
             .collect()
+    }
+
+    /// Sensor k of a shaped section, on the first edge its point lies on (a point on a corner,
+    /// or where a plate's two faces meet at its end, reads the first edge given in the
+    /// outline). The wall particles standing for that edge lie in a staircase at different
+    /// distances behind it and unevenly along it, so each is first carried to the surface with
+    /// its own distance, and the face's pressure is the value at the point of the straight line
+    /// fitted through them, weighted by the face's hat weights: exact for a pressure that varies
+    /// linearly along the wall, as on the rectangle.
+    fn on_edge(
+        scene: &SceneConfig,
+        layout: &ParticleLayout,
+        p: &Particles,
+        outline: &Outline,
+        k: usize,
+    ) -> Sensor {
+        let point = scene.sensors[k];
+        let Some(e) = outline.edge_at(point, scene.wall_tolerance()) else {
+            return Sensor {
+                point,
+                normal: Vec2::zeros(),
+                depth: 0.0,
+                taps: vec![],
+                tap_depth: vec![],
+            };
+        };
+        let edge = &outline.edges[e];
+        let width = match scene.sensor_sizes.get(k) {
+            Some(&size) if size > 0.0 => size,
+            _ => layout.l0,
+        };
+        let (t_point, _) = edge.local(point);
+        // Taps within the face plus one and a half spacings each side: at least three along a
+        // staircase of any slope.
+        let spacing = 1.5 * layout.l0;
+        let candidates: Vec<(u32, f64, f64)> = (p.n_fluid..p.n_active())
+            .filter(|&i| p.wall_patch[i - p.n_fluid].edge as usize == e)
+            .filter_map(|i| {
+                let (t, _) = edge.local(p.home(i));
+                let w = face_weight(t - t_point, spacing, width);
+                (w > 0.0).then_some((i as u32, t - t_point, w))
+            })
+            .collect();
+        let weights = linear_fit_weights(&candidates);
+        Sensor {
+            point,
+            normal: edge.normal,
+            depth: 0.0,
+            tap_depth: candidates
+                .iter()
+                .map(|c| p.wall_patch[c.0 as usize - p.n_fluid].depth)
+                .collect(),
+            taps: candidates
+                .iter()
+                .zip(weights)
+                .map(|(c, w)| (c.0, w))
+                .collect(),
+        }
     }
 
     /// Gauge pressure at the wall surface \[Pa\]: the face mean of the wall-layer pressure,
@@ -118,14 +191,41 @@ impl Sensor {
         density: f64,
         gravity: f64,
     ) -> f64 {
+        let g_rel = Vec2::new(0.0, -gravity) - kin.acceleration_of(self.point, pivot);
+        let dp_dn = density * kin.rotate_to_tank(g_rel).dot(&self.normal);
+        if !self.tap_depth.is_empty() {
+            let at_surface = self.taps.iter().zip(&self.tap_depth).map(|(&(i, wi), d)| {
+                let p = pressure[i as usize];
+                wi * if p > 0.0 { p - dp_dn * d } else { 0.0 }
+            });
+            return at_surface.sum::<f64>().max(0.0);
+        }
         let (layer, wetted) = self.taps.iter().fold((0.0, 0.0), |(s, w), &(i, wi)| {
             let p = pressure[i as usize];
             (s + wi * p, if p > 0.0 { w + wi } else { w })
         });
-        let g_rel = Vec2::new(0.0, -gravity) - kin.acceleration_of(self.point, pivot);
-        let dp_dn = density * kin.rotate_to_tank(g_rel).dot(&self.normal);
         (layer - dp_dn * self.depth * wetted).max(0.0)
     }
+}
+
+/// Weights that give, from values at offsets `t` along the wall weighted `w` (the candidates'
+/// second and third entries), the value at offset 0 of their weighted least-squares line: exact
+/// for a linear field, the plain weighted mean where the offsets balance. A single tap, or taps
+/// at one offset, get the weighted mean.
+fn linear_fit_weights(candidates: &[(u32, f64, f64)]) -> Vec<f64> {
+    let (s0, s1, s2) = candidates
+        .iter()
+        .fold((0.0, 0.0, 0.0), |(a, b, c), &(_, t, w)| {
+            (a + w, b + w * t, c + w * t * t)
+        });
+    let det = s0 * s2 - s1 * s1;
+    if det <= 1e-12 * s0 * s2.max(f64::MIN_POSITIVE) {
+        return candidates.iter().map(|c| c.2 / s0).collect();
+    }
+    candidates
+        .iter()
+        .map(|&(_, t, w)| w * (s2 - t * s1) / det)
+        .collect()
 }
 
 #[cfg(test)]
@@ -155,5 +255,19 @@ mod tests {
         // On a particle, a face of one spacing reads 3/4 of it and 1/8 of each neighbour.
         assert!((face_weight(0.0, s, s) - 0.75).abs() < 1e-12);
         assert!((face_weight(s, s, s) - 0.125).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_fitted_line_reads_a_linear_field_from_uneven_taps() {
+        let taps: Vec<(u32, f64, f64)> = [(-0.013, 0.2), (-0.004, 0.9), (0.011, 0.5), (0.02, 0.1)]
+            .iter()
+            .enumerate()
+            .map(|(k, &(t, w))| (k as u32, t, w))
+            .collect();
+        let a = linear_fit_weights(&taps);
+        let field = |t: f64| 3.0 + 50.0 * t;
+        let read: f64 = taps.iter().zip(&a).map(|(c, w)| w * field(c.1)).sum();
+        assert!((read - 3.0).abs() < 1e-12, "{read}");
+        assert!((a.iter().sum::<f64>() - 1.0).abs() < 1e-12);
     }
 }

@@ -18,6 +18,7 @@ use super::scheme::{self, Relaxation, SchemeOptions, SourceModel};
 use super::sensor::Sensor;
 use super::step::SubstepFailure;
 use super::{DIM, Vec2};
+use crate::tank::Outline;
 use rayon::prelude::*;
 use std::sync::{Arc, Mutex};
 
@@ -140,6 +141,8 @@ pub struct Solver {
     pub(crate) last: AdvanceReport,
     /// The sensors: the wall-layer particles each reads (a flush transducer).
     pub(crate) sensors: Vec<Sensor>,
+    /// The section and internals of a shaped tank (None for the rectangle).
+    pub(crate) outline: Option<Outline>,
     /// The multigrid hierarchy kept across sub-steps (part of the state: it shapes the PCG
     /// iterates, so a restored state needs it to continue bit for bit).
     pub(crate) ppe_multigrid: Option<FrozenMultigrid>,
@@ -167,11 +170,27 @@ impl Solver {
         let filled = ParticleScene::new(&scene, settings.spacing);
         filled.validate()?;
         validate_settings(&settings)?;
+        if let Some(Ok(outline)) = scene.outline() {
+            let radius = settings.scheme.kernel_radius;
+            if let Some((k, what, least)) =
+                crate::mps::section::thinnest_feature(&scene, &outline, settings.spacing, radius)
+            {
+                return Err(SceneError {
+                    parameter: format!("tank.internals (item {k})"),
+                    message: format!(
+                        "its {what} is below the {least} m that particles at particle.spacing = {} \
+                         with a kernel of {radius} spacings represent: lower the spacing or widen it",
+                        settings.spacing
+                    ),
+                });
+            }
+        }
         let layout = filled.layout();
         let lattice = LatticeConstants::for_lattice(DIM, layout.l0, settings.scheme.kernel_radius);
         let mut particles = filled.build_particles();
         let fluid_mass = filled.fluid_mass();
-        let sensors = Sensor::place_all(&scene, &layout, &particles);
+        let outline = scene.outline().transpose()?;
+        let sensors = Sensor::place_all(&scene, &layout, &particles, outline.as_ref());
         // Hydrostatic start: the first solve then only corrects, and outputs at t = 0 make sense.
         let top = scene.fluid_depth - 0.5 * layout.dz;
         let rho_g = scene.density * scene.gravity;
@@ -221,6 +240,7 @@ impl Solver {
             kinematics: TankKinematics::AT_REST,
             last: AdvanceReport::default(),
             sensors,
+            outline,
             ppe_multigrid: None,
             pool: Arc::new(pool),
             pool_turn: Arc::new(Mutex::new(())),
@@ -249,6 +269,11 @@ impl Solver {
 
     pub fn particles(&self) -> &Particles {
         &self.particles
+    }
+
+    /// The sensors: the wall-layer particles each reads and how.
+    pub fn sensors(&self) -> &[Sensor] {
+        &self.sensors
     }
 
     pub fn kinematics(&self) -> &TankKinematics {

@@ -15,6 +15,7 @@
 
 use super::error::SolverError;
 use super::kinematics::{TankKinematics, TankMotion};
+use super::measure::escaped;
 use super::neighbours::{self, NeighbourList, Pairs};
 use super::operators::{self, Operators};
 use super::pair_collision;
@@ -523,6 +524,7 @@ impl Solver {
         let e = scheme::collision::RESTITUTION;
         let (kin_now, skin_move, l_half) = (self.kinematics, 0.5 * self.skin() * l0, 0.5 * l0);
         let walls = (Vec2::new(sc.tank_length, sc.tank_height), skin_move);
+        let outline = self.outline.as_ref();
         let checks: Vec<(f64, bool, f64, Option<SolverError>)> = state.position[..n_f]
             .par_iter_mut()
             .zip(state.velocity[..n_f].par_iter_mut())
@@ -551,7 +553,8 @@ impl Solver {
                 let outside = q_new.x < -l_half
                     || q_new.x > sc.tank_length + l_half
                     || q_new.y < -l_half
-                    || q_new.y > sc.tank_height + l_half;
+                    || q_new.y > sc.tank_height + l_half
+                    || outline.is_some_and(|o| escaped(o, q_new, 3.0 * l_half));
                 let err = outside.then(|| SolverError::ParticleEscaped {
                     particle: p.id[i] as usize,
                     tank_x: q_new.x,

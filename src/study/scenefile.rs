@@ -5,6 +5,7 @@ use crate::mps::kinematics::TankMotion;
 use crate::mps::scene::{ParticleScene, default_probes};
 use crate::mps::scheme::SchemeChoice;
 use crate::mps::{PressureScheme, SceneConfig, SolverSettings, Vec2};
+use crate::tank::{Internal, SectionShape, TankGeometry};
 use serde::Deserialize;
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -45,6 +46,12 @@ struct Tank {
     breadth: f64,
     /// Pivot [x, z] in the tank frame; default: bottom centre.
     pivot: Option<[f64; 2]>,
+    /// The section, in the `tank.shape` grammar; default: the rectangle.
+    #[serde(default)]
+    shape: String,
+    /// Baffles and obstacles, in the `tank.internals` grammar; default: none.
+    #[serde(default)]
+    internals: String,
 }
 
 #[derive(Deserialize, Debug)]
@@ -199,7 +206,13 @@ impl Study {
 
     pub fn parse(text: &str, base: &Path) -> Result<Self, StudyError> {
         let f: File = toml::from_str(text).map_err(|e| StudyError(format!("scene file: {e}")))?;
-        let scene = SceneConfig {
+        let geometry = TankGeometry {
+            shape: SectionShape::parse(&f.tank.shape)
+                .map_err(|e| StudyError(format!("scene file: {e}")))?,
+            internals: Internal::parse_list(&f.tank.internals)
+                .map_err(|e| StudyError(format!("scene file: {e}")))?,
+        };
+        let mut scene = SceneConfig {
             tank_length: f.tank.length,
             tank_height: f.tank.height,
             tank_breadth: f.tank.breadth,
@@ -223,7 +236,11 @@ impl Study {
                 .gauges
                 .clone()
                 .unwrap_or_else(|| default_probes::gauges(f.tank.length)),
+            geometry,
         };
+        if f.sensors.is_none() {
+            scene.sensors = scene.sensors.iter().map(|p| scene.onto_wall(*p)).collect();
+        }
         ParticleScene::new(&scene, f.solver.spacing)
             .validate()
             .map_err(|e| StudyError(format!("scene file: {e}")))?;

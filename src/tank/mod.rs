@@ -3,7 +3,10 @@
 //! particle, linear and shallow-water models each take this description; none of them knows
 //! another.
 
+pub mod geometry;
 pub mod kinematics;
+
+pub use geometry::{Internal, Outline, SectionShape, TankGeometry};
 
 use std::fmt;
 
@@ -71,6 +74,9 @@ pub struct SceneConfig {
     pub sensor_sizes: Vec<f64>,
     /// Free-surface gauges: x positions in the tank frame.
     pub gauges: Vec<f64>,
+    /// The section's shape and its internals (baffles, obstacles); the empty rectangle by
+    /// default.
+    pub geometry: TankGeometry,
 }
 
 impl Default for SceneConfig {
@@ -89,6 +95,7 @@ impl Default for SceneConfig {
             sensors: vec![Vec2::new(0.0, 0.1), Vec2::new(1.0, 0.1)],
             sensor_sizes: vec![],
             gauges: vec![0.05, 0.5, 0.95],
+            geometry: TankGeometry::default(),
         }
     }
 }
@@ -165,7 +172,73 @@ impl SceneConfig {
 
     /// The fill's mass \[kg\] for the tank's breadth, exactly as set.
     pub fn fill_mass(&self) -> f64 {
-        self.density * self.fill_length() * self.fluid_depth * self.tank_breadth
+        if self.geometry.is_rectangle() {
+            self.density * self.fill_length() * self.fluid_depth * self.tank_breadth
+        } else {
+            self.density * self.fill_area() * self.tank_breadth
+        }
+    }
+
+    /// The fill's area in the section \[m2\]: the liquid's space below fluid.depth (and left of
+    /// a dam-break column's end).
+    pub fn fill_area(&self) -> f64 {
+        match self.outline() {
+            Some(Ok(o)) => {
+                let below = |poly: &[Vec2]| {
+                    let p = geometry::clip_half_plane(poly, Vec2::new(0.0, 1.0), self.fluid_depth);
+                    let p = geometry::clip_half_plane(&p, Vec2::new(1.0, 0.0), self.fill_length());
+                    geometry::area_and_centroid(&p).0
+                };
+                below(&o.section) - o.solids.iter().map(|s| below(s)).sum::<f64>()
+            }
+            _ => self.fill_length() * self.fluid_depth,
+        }
+    }
+
+    /// The resolved section and internals, None for the empty rectangle (every model's own
+    /// case).
+    pub fn outline(&self) -> Option<Result<Outline, SceneError>> {
+        (!self.geometry.is_rectangle())
+            .then(|| self.geometry.outline(self.tank_length, self.tank_height))
+    }
+
+    /// The point of the tank's own wall nearest to `p`: where a default sensor goes in a
+    /// section whose walls are not the box's (`p` itself in the rectangle or if the shape is
+    /// bad, for validation to report).
+    pub fn onto_wall(&self, p: Vec2) -> Vec2 {
+        let Some(Ok(o)) = self.outline() else {
+            return p;
+        };
+        o.edges
+            .iter()
+            .filter(|e| e.body == 0)
+            .map(|e| {
+                let (t, _) = e.local(p);
+                e.a + e.tangent() * t.clamp(0.0, e.length())
+            })
+            .min_by(|a, b| (a - p).norm().total_cmp(&(b - p).norm()))
+            .unwrap_or(p)
+    }
+
+    /// Refuses a shape other than the empty rectangle, for a model that has only that.
+    pub fn require_rectangle(&self, model: &str) -> Result<(), SceneError> {
+        if self.geometry.shape != SectionShape::Rectangle {
+            return Err(err(
+                "tank.shape",
+                format!(
+                    "the {model} takes only the rectangle; use solver.model = 0 (particles) for this section"
+                ),
+            ));
+        }
+        if !self.geometry.internals.is_empty() {
+            return Err(err(
+                "tank.internals",
+                format!(
+                    "the {model} takes no internals; use solver.model = 0 (particles) for baffles and obstacles"
+                ),
+            ));
+        }
+        Ok(())
     }
 
     /// Checks the tank, the fill, the pivot and the probes, whatever model fills the tank.
@@ -215,22 +288,33 @@ impl SceneConfig {
         if !(self.pivot.x.is_finite() && self.pivot.y.is_finite()) {
             return Err(err("pivot.x", "pivot coordinates must be finite"));
         }
+        let outline = self.outline().transpose()?;
         for (k, s) in self.sensors.iter().enumerate() {
-            if self.wall_of(*s).is_none() {
-                return Err(err(
-                    format!("sensor[{}]", k + 1),
-                    format!(
-                        "({}, {}) is not on a wall: need x = 0 or x = {} with 0 <= z <= {}, \
-                         or z = 0 or z = {} with 0 <= x <= {}",
-                        s.x,
-                        s.y,
-                        self.tank_length,
-                        self.tank_height,
-                        self.tank_height,
-                        self.tank_length
-                    ),
-                ));
+            let on_wall = match &outline {
+                Some(o) => o.edge_at(*s, self.wall_tolerance()).is_some(),
+                None => self.wall_of(*s).is_some(),
+            };
+            if on_wall {
+                continue;
             }
+            let message = if outline.is_some() {
+                format!(
+                    "({}, {}) lies on no wall of the section or face of an internal",
+                    s.x, s.y
+                )
+            } else {
+                format!(
+                    "({}, {}) is not on a wall: need x = 0 or x = {} with 0 <= z <= {}, \
+                     or z = 0 or z = {} with 0 <= x <= {}",
+                    s.x,
+                    s.y,
+                    self.tank_length,
+                    self.tank_height,
+                    self.tank_height,
+                    self.tank_length
+                )
+            };
+            return Err(err(format!("sensor[{}]", k + 1), message));
         }
         for (k, size) in self.sensor_sizes.iter().enumerate() {
             let longest = self.tank_length.max(self.tank_height);
@@ -242,7 +326,8 @@ impl SceneConfig {
             }
         }
         for (k, g) in self.gauges.iter().enumerate() {
-            if !(g.is_finite() && *g > 0.0 && *g < self.tank_length) {
+            let misses = outline.as_ref().is_some_and(|o| o.bottom_at(*g).is_none());
+            if !(g.is_finite() && *g > 0.0 && *g < self.tank_length) || misses {
                 return Err(err(
                     format!("gauge[{}].x", k + 1),
                     format!(
@@ -273,13 +358,21 @@ impl SceneConfig {
         v.extend(self.sensors.iter().flat_map(|p| [p.x, p.y]));
         v.extend(self.sensor_sizes.iter().copied());
         v.extend(self.gauges.iter().copied());
+        if !self.geometry.is_rectangle() {
+            v.extend(self.geometry.identity());
+        }
         v
+    }
+
+    /// How far from a wall a point may be and still lie on it: rounding in the caller's
+    /// arithmetic, not a real offset \[m\].
+    pub fn wall_tolerance(&self) -> f64 {
+        1e-9 + 1e-8 * self.tank_length.max(self.tank_height)
     }
 
     /// The wall a tank-frame point lies on, if any.
     pub fn wall_of(&self, p: Vec2) -> Option<Wall> {
-        // Rounding in the caller's arithmetic, not a real offset.
-        let tol = 1e-9 + 1e-8 * self.tank_length.max(self.tank_height);
+        let tol = self.wall_tolerance();
         if !(p.x.is_finite() && p.y.is_finite()) {
             return None;
         }
