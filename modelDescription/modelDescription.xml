@@ -94,6 +94,12 @@
     <ScalarVariable name="pivot.z" valueReference="10" description="Rotation pivot&apos;s height above the tank bottom (negative: below it, as a ship&apos;s roll axis)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
+    <ScalarVariable name="tank.shape" valueReference="1" description="Inner cross-section: rectangle; chamfered LOWER UPPER (45-degree chamfer legs, m; or LX LZ UX UZ); polygon X Z, X Z, ... (spanning the box)" causality="parameter" variability="fixed" initial="exact">
+      <String start="rectangle"/>
+    </ScalarVariable>
+    <ScalarVariable name="tank.internals" valueReference="2" description="Solids in the tank, &apos;;&apos; between them: baffle X1 Z1 X2 Z2 THICKNESS (m); obstacle X Z, X Z, ... (particle model only)" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
     <ScalarVariable name="particle.spacing" valueReference="11" description="Initial particle spacing l0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.02"/>
     </ScalarVariable>
@@ -307,6 +313,42 @@
     <ScalarVariable name="moment.y" valueReference="332" description="Moment of the fluid on the tank about the pivot, positive as theta (mean over the step)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
+    <ScalarVariable name="internal[1].force_x" valueReference="410" description="Force of the fluid on the k-th of tank.internals (a baffle&apos;s load), tank frame x, mean over the step; part of force.x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="internal[2].force_x" valueReference="413" description="Force of the fluid on the k-th of tank.internals (a baffle&apos;s load), tank frame x, mean over the step; part of force.x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="internal[3].force_x" valueReference="416" description="Force of the fluid on the k-th of tank.internals (a baffle&apos;s load), tank frame x, mean over the step; part of force.x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="internal[4].force_x" valueReference="419" description="Force of the fluid on the k-th of tank.internals (a baffle&apos;s load), tank frame x, mean over the step; part of force.x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="internal[1].force_z" valueReference="411" description="Force of the fluid on the k-th internal, tank frame z (mean over the step)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="internal[2].force_z" valueReference="414" description="Force of the fluid on the k-th internal, tank frame z (mean over the step)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="internal[3].force_z" valueReference="417" description="Force of the fluid on the k-th internal, tank frame z (mean over the step)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="internal[4].force_z" valueReference="420" description="Force of the fluid on the k-th internal, tank frame z (mean over the step)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="internal[1].moment_y" valueReference="412" description="Moment of that force about the pivot, positive as theta (mean over the step)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="internal[2].moment_y" valueReference="415" description="Moment of that force about the pivot, positive as theta (mean over the step)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="internal[3].moment_y" valueReference="418" description="Moment of that force about the pivot, positive as theta (mean over the step)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="internal[4].moment_y" valueReference="421" description="Moment of that force about the pivot, positive as theta (mean over the step)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
     <ScalarVariable name="gauge[1].elevation" valueReference="340" description="Free-surface elevation above the tank bottom" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
@@ -412,8 +454,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="55"/>
-      <Unknown index="56"/>
       <Unknown index="57"/>
       <Unknown index="58"/>
       <Unknown index="59"/>
@@ -473,10 +513,22 @@
       <Unknown index="113"/>
       <Unknown index="114"/>
       <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="55"/>
-      <Unknown index="56"/>
       <Unknown index="57"/>
       <Unknown index="58"/>
       <Unknown index="59"/>
@@ -536,6 +588,20 @@
       <Unknown index="113"/>
       <Unknown index="114"/>
       <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -80,8 +80,10 @@ def open_fmu(path, start, messages):
 
     md = read_model_description(path)
     vr = {v.name: v.valueReference for v in md.modelVariables}
-    # Integer and Enumeration start values go by setInteger, as the model description types them.
+    # Integer and Enumeration start values go by setInteger, String ones by setString, as the
+    # model description types them.
     integers = {v.name for v in md.modelVariables if v.type in ("Integer", "Enumeration")}
+    strings = {v.name for v in md.modelVariables if v.type == "String"}
     slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(path), modelIdentifier=md.coSimulation.modelIdentifier,
                       instanceName="tank")
     slave._callbacks = fmu_log.callbacks(messages)  # the FMU calls them until freed
@@ -93,6 +95,8 @@ def open_fmu(path, start, messages):
             raise KeyError(f"no variable {name!r} in the FMU")
         if name in integers:
             slave.setInteger([vr[name]], [int(value)])
+        elif name in strings:
+            slave.setString([vr[name]], [str(value)])
         else:
             slave.setReal([vr[name]], [float(value)])
     slave.exitInitializationMode()

@@ -25,6 +25,10 @@ pub enum Quantity {
     ForceZ,
     /// Its moment about the pivot, positive as theta, mean over the advance [N m].
     Moment,
+    /// The fluid's load on internal k (0-based), mean over the advance: component 0 and 1
+    /// the force along x and z in the tank frame \[N\], 2 its moment about the pivot [N m] (0
+    /// for a model without internals).
+    InternalLoad(usize, usize),
     /// Free-surface elevation above the bottom at gauge k \[m\].
     GaugeElevation(usize),
     /// Run-up steepness at the end walls: how far the flow is outside linear theory.

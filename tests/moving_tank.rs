@@ -5,31 +5,8 @@
 
 mod common;
 use common::*;
-use mps_tank::mps::kinematics::{TankKinematics, TankPose, smooth_ramp};
+use mps_tank::mps::kinematics::{TankKinematics, TankPose};
 use mps_tank::mps::{PressureScheme, Vec2};
-
-/// Acceleration a0 switched on by a half-cosine over tau, then constant; exact x, v, a.
-fn uniform_acceleration(a0: f64, tau: f64) -> impl Fn(f64) -> TankKinematics {
-    move |t: f64| {
-        let k = std::f64::consts::PI / tau;
-        let (x, v, a) = if t < tau {
-            (
-                0.5 * a0 * (t * t / 2.0 + ((k * t).cos() - 1.0) / (k * k)),
-                0.5 * a0 * (t - (k * t).sin() / k),
-                0.5 * a0 * (1.0 - (k * t).cos()),
-            )
-        } else {
-            let (xt, vt) = (0.5 * a0 * (tau * tau / 2.0 - 2.0 / (k * k)), 0.5 * a0 * tau);
-            let d = t - tau;
-            (xt + vt * d + 0.5 * a0 * d * d, vt + a0 * d, a0)
-        };
-        TankKinematics {
-            pose: TankPose::new(x, 0.0, 0.0),
-            velocity: TankPose::new(v, 0.0, 0.0),
-            acceleration: TankPose::new(a, 0.0, 0.0),
-        }
-    }
-}
 
 fn accelerated(scheme: PressureScheme) {
     let (l, h, l0) = (0.5, 0.2, 0.01);
@@ -71,14 +48,7 @@ fn rolled(scheme: PressureScheme) {
     let scene = tank(l, h, vec![]);
     let (m, g, pivot) = (fluid_mass(&scene, l0), scene.gravity, scene.pivot);
     let theta0 = 5f64.to_radians();
-    let motion = move |t: f64| {
-        let (e, de, dde) = smooth_ramp(t, 2.0);
-        TankKinematics {
-            pose: TankPose::new(0.0, 0.0, theta0 * e),
-            velocity: TankPose::new(0.0, 0.0, theta0 * de),
-            acceleration: TankPose::new(0.0, 0.0, theta0 * dde),
-        }
-    };
+    let motion = roll_and_hold(theta0, 2.0);
     let mut s = solver(scene, scheme, l0);
     let (mut t, mut moment) = (0.0, Vec::new());
     while t < 4.0 - 1e-9 {

@@ -4,7 +4,11 @@
 //! pressures on the sloped chamfers, on both faces of the baffle and on the bottom against
 //! hydrostatics within 3 %, the force on the tank against the weight of the fluid within 1 %,
 //! the weight the particles carry against the fill's exact area within 1 %, and no particle
-//! lost.
+//! lost; at rest the baffle's net horizontal load below 1 % of the hydrostatic load on one face
+//! and its vertical load within 3 % of the liquid's weight on its top. Moving: the mean force
+//! under a 0.1 g sway acceleration within 2 % of -m a with the baffle in the tank, and the
+//! octagon's moment rolled to 5 degrees and held within 5 % of hydrostatics (the tilted level
+//! found in the exact section).
 
 mod common;
 use common::*;
@@ -94,9 +98,12 @@ fn check_at_rest(name: &str, scene: SceneConfig, l0: f64) {
     let options = settings(scheme, &scene, l0);
     let alpha = options.scheme.effective_compressibility(rho);
     let sensors = scene.sensors.clone();
+    let baffle = scene.geometry.internals.first().cloned();
+    let breadth = scene.tank_breadth;
     let mut s = Solver::new(scene, options).expect("valid scene");
     let n_fluid = s.particles().n_fluid;
     let (mut p_hist, mut fz_hist) = (vec![Vec::new(); sensors.len()], Vec::new());
+    let mut loads = Vec::new();
     for step in 1..=200 {
         let t = step as f64 * 0.01;
         let report = s
@@ -108,6 +115,7 @@ fn check_at_rest(name: &str, scene: SceneConfig, l0: f64) {
                 p_hist[k].push(*p);
             }
             fz_hist.push(report.force.y);
+            loads.extend(report.internal_loads.first().copied());
             assert_eq!(s.measure().fluid_inside, n_fluid, "{name}: lost particles");
         }
     }
@@ -129,6 +137,27 @@ fn check_at_rest(name: &str, scene: SceneConfig, l0: f64) {
     let err = -mean(&fz_hist) / weight - 1.0;
     println!("{name} l0 {l0}: force z vs weight {:+.3} %", 100.0 * err);
     assert!(err.abs() < 0.01, "{name}: force");
+    if let Some(Internal::Baffle {
+        from,
+        to,
+        thickness,
+    }) = baffle
+    {
+        let height = to.y - from.y;
+        let one_face = rho * g * breadth * (h * height - 0.5 * height * height);
+        let on_top = rho * g * breadth * thickness * (h - height);
+        let fx = mean(&loads.iter().map(|l| l[0]).collect::<Vec<_>>());
+        let fz = mean(&loads.iter().map(|l| l[1]).collect::<Vec<_>>());
+        println!(
+            "{name} l0 {l0}: baffle x {fx:.3} N ({:+.3} % of one face's {one_face:.1} N), \
+             z {fz:.2} N vs {:.2} N on its top ({:+.2} %)",
+            100.0 * fx / one_face,
+            -on_top,
+            100.0 * (-fz / on_top - 1.0)
+        );
+        assert!(fx.abs() < 0.01 * one_face, "{name}: baffle net x");
+        assert!((-fz / on_top - 1.0).abs() < 0.03, "{name}: baffle z");
+    }
 }
 
 #[test]
@@ -143,4 +172,75 @@ fn a_baffled_tank_holds_its_hydrostatic_pressure() {
     for l0 in [0.01, 0.005] {
         check_at_rest("baffle", baffled(), l0);
     }
+}
+
+#[test]
+fn a_baffled_tank_under_a_steady_sway_acceleration_carries_minus_m_a() {
+    let l0 = 0.01;
+    let scene = baffled();
+    let (m, g) = (fluid_mass(&scene, l0), scene.gravity);
+    let a0 = 0.1 * g;
+    let motion = uniform_acceleration(a0, 2.0);
+    let mut s = solver(scene, PressureScheme::Smooth, l0);
+    let (mut fx, mut fz, mut baffle) = (Vec::new(), Vec::new(), Vec::new());
+    for step in 1..=500 {
+        let t = step as f64 * 0.01;
+        let r = s.advance_to(t, &motion).expect("runs").clone();
+        if t > 3.0 {
+            fx.push(r.force.x);
+            fz.push(r.force.y);
+            baffle.push(r.internal_loads[0][0]);
+        }
+    }
+    let (fx, fz, fb) = (mean(&fx), mean(&fz), mean(&baffle));
+    println!(
+        "baffle, 0.1 g: Fx {fx:.2} N vs {:.2} ({:+.2} %), Fz {fz:.2} N vs {:.2}; baffle x {fb:.2} N",
+        -m * a0,
+        100.0 * (-fx / (m * a0) - 1.0),
+        -m * g
+    );
+    assert!((fx + m * a0).abs() <= 0.02 * m * a0, "Fx {fx}");
+    assert!((fz + m * g).abs() <= 0.02 * m * g, "Fz {fz}");
+}
+
+#[test]
+fn an_octagonal_section_rolled_to_five_degrees_carries_the_hydrostatic_moment() {
+    let l0 = 0.01;
+    let scene = lng();
+    let outline = scene.outline().expect("shaped").expect("valid");
+    let (m, g, pivot) = (fluid_mass(&scene, l0), scene.gravity, scene.pivot);
+    let theta0 = 5f64.to_radians();
+    // The level in the tilted tank: the line across the section, normal to gravity, below which
+    // the section holds the fill's area (bisection on its height).
+    let up = Vec2::new(theta0.sin(), theta0.cos());
+    let area = outline.area_below(Vec2::new(0.0, 1.0), scene.fluid_depth).0;
+    let (mut lo, mut hi) = (-1.0, 2.0);
+    for _ in 0..100 {
+        let c = 0.5 * (lo + hi);
+        if outline.area_below(up, c).0 < area {
+            lo = c;
+        } else {
+            hi = c;
+        }
+    }
+    let (_, centroid) = outline.area_below(up, 0.5 * (lo + hi));
+    let f = -up * (m * g);
+    let arm = centroid - pivot;
+    let exact = arm.x * f.y - arm.y * f.x;
+    let mut s = solver(scene, PressureScheme::Smooth, l0);
+    let motion = roll_and_hold(theta0, 2.0);
+    let mut moment = Vec::new();
+    for step in 1..=400 {
+        let t = step as f64 * 0.01;
+        let r = s.advance_to(t, &motion).expect("runs").clone();
+        if t > 3.0 {
+            moment.push(r.moment);
+        }
+    }
+    let got = mean(&moment);
+    println!(
+        "octagon at 5 deg: moment {got:.3} N m vs hydrostatic {exact:.3} N m ({:+.2} %)",
+        100.0 * (got / exact - 1.0)
+    );
+    assert!((got / exact - 1.0).abs() <= 0.05, "moment {got} vs {exact}");
 }

@@ -254,10 +254,14 @@ pub unsafe extern "C" fn fmi2GetString(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     n: usize,
-    _value: *mut Fmi2String,
+    value: *mut Fmi2String,
 ) -> Fmi2Status {
-    refuse(c, vr, n, |r| {
-        format!("fmi2GetString: no String variable with value reference {r}")
+    with_instance(c, |inst| {
+        let (Some(vr), Some(out)) = (unsafe { slice(vr, n) }, unsafe { slice_mut(value, n) })
+        else {
+            return inst.error("fmi2GetString: NULL array");
+        };
+        inst.get_string(vr, out)
     })
 }
 
@@ -320,10 +324,25 @@ pub unsafe extern "C" fn fmi2SetString(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     n: usize,
-    _value: *const Fmi2String,
+    value: *const Fmi2String,
 ) -> Fmi2Status {
-    refuse(c, vr, n, |r| {
-        format!("fmi2SetString: no String variable with value reference {r}")
+    with_instance(c, |inst| {
+        let (Some(vr), Some(v)) = (unsafe { slice(vr, n) }, unsafe { slice(value, n) }) else {
+            return inst.error("fmi2SetString: NULL array");
+        };
+        let mut texts = Vec::with_capacity(n);
+        for (&r, &p) in vr.iter().zip(v) {
+            // SAFETY: each entry is NULL or a NUL-terminated string of the host.
+            match unsafe { string(p) } {
+                Some(t) => texts.push(t),
+                None => {
+                    return inst.error(&format!(
+                        "fmi2SetString: the value for value reference {r} is NULL"
+                    ));
+                }
+            }
+        }
+        inst.set_string(vr, &texts)
     })
 }
 

@@ -147,6 +147,8 @@ pub struct Instance {
     stop_time: Option<f64>,
     pub time: f64,
     last_step_status: Fmi2Status,
+    /// The texts of the last fmi2GetString, which the host reads through pointers into them.
+    strings: Vec<CString>,
 }
 
 // The host's callback pointers and environment are used only from the thread that calls into
@@ -176,6 +178,7 @@ impl Instance {
             stop_time: None,
             time: 0.0,
             last_step_status: Fmi2Status::Ok,
+            strings: Vec::new(),
         }
     }
 
@@ -368,6 +371,26 @@ impl Instance {
         })
     }
 
+    /// Reads String variables; the texts stay valid until the next call of this instance
+    /// that returns strings (FMI 2.0 section 2.1.7).
+    pub fn get_string(&mut self, vr: &[u32], out: &mut [*const std::ffi::c_char]) -> Fmi2Status {
+        let mut texts = vec![String::new(); vr.len()];
+        let status = self.get(VarType::String, "fmi2GetString", vr, &mut texts, |m, r| {
+            m.get_string(r)
+        });
+        if status != Fmi2Status::Ok {
+            return status;
+        }
+        self.strings = texts
+            .iter()
+            .map(|t| CString::new(t.replace('\0', " ")).unwrap_or_default())
+            .collect();
+        for (slot, text) in out.iter_mut().zip(&self.strings) {
+            *slot = text.as_ptr();
+        }
+        Fmi2Status::Ok
+    }
+
     /// A variable's name for messages ("value reference N" if there is none of that type).
     fn name_of(&self, var_type: VarType, vr: u32) -> String {
         match self.index.position(var_type, vr) {
@@ -408,7 +431,7 @@ impl Instance {
 
     /// Checks every value reference of a set (type, causality, state, a finite value), then
     /// writes each value.
-    fn set<T: Copy + std::fmt::Display>(
+    fn set<T: Clone + std::fmt::Display>(
         &mut self,
         var_type: VarType,
         function: &str,
@@ -417,7 +440,7 @@ impl Instance {
         finite: impl Fn(T) -> bool,
         write: impl Fn(&mut dyn CoSimModel, u32, T) -> Result<(), String>,
     ) -> Fmi2Status {
-        for (&r, &v) in vr.iter().zip(values) {
+        for (&r, v) in vr.iter().zip(values.iter().cloned()) {
             let c = match self.variable(var_type, r, function) {
                 Ok(c) => c,
                 Err(s) => return s,
@@ -425,7 +448,7 @@ impl Instance {
             if let Err(s) = self.check_set(var_type, c, function, r) {
                 return s;
             }
-            if !finite(v) {
+            if !finite(v.clone()) {
                 let name = self.name_of(var_type, r);
                 return self.error(&format!("{function}: {name} got a non-finite value {v}"));
             }
@@ -456,6 +479,17 @@ impl Instance {
             values,
             |_| true,
             |m, r, v| m.set_integer(r, v),
+        )
+    }
+
+    pub fn set_string(&mut self, vr: &[u32], values: &[String]) -> Fmi2Status {
+        self.set(
+            VarType::String,
+            "fmi2SetString",
+            vr,
+            values,
+            |_| true,
+            |m, r, v| m.set_string(r, v),
         )
     }
 

@@ -10,6 +10,13 @@ pub trait CoSimModel: Send {
     fn get_integer(&self, vr: u32) -> i32;
     fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String>;
     fn get_boolean(&self, vr: u32) -> bool;
+    /// A String variable's value (a model without String variables keeps the default).
+    fn get_string(&self, _vr: u32) -> String {
+        String::new()
+    }
+    fn set_string(&mut self, vr: u32, _value: String) -> Result<(), String> {
+        Err(format!("value reference {vr} is no String variable"))
+    }
     /// The n-th time derivative (order >= 1) of a Real input at the start of the next step.
     fn set_input_derivative(&mut self, vr: u32, order: i32, value: f64) -> Result<(), String>;
     /// Checks the parameters and builds the simulation at `start_time`. Returns what the log

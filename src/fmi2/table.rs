@@ -15,6 +15,7 @@ pub enum Access<M> {
     Real(Getter<M, f64>, Option<Setter<M, f64>>),
     Integer(Getter<M, i32>, Option<Setter<M, i32>>),
     Boolean(Getter<M, bool>),
+    String(Getter<M, String>, Option<Setter<M, String>>),
 }
 
 impl<M> Access<M> {
@@ -23,6 +24,7 @@ impl<M> Access<M> {
             Access::Real(..) => VarType::Real,
             Access::Integer(..) => VarType::Integer,
             Access::Boolean(_) => VarType::Boolean,
+            Access::String(..) => VarType::String,
         }
     }
 }
@@ -92,6 +94,17 @@ impl<M> Declared<M> {
         (get, set): (Getter<M, i32>, Setter<M, i32>),
     ) -> Self {
         let access = Access::Integer(get, Some(set));
+        Self::new(name, vr, Causality::Parameter, None, description, access)
+    }
+
+    /// A String parameter (a text the model parses; the setter says why one is refused).
+    pub fn string_parameter(
+        name: &'static str,
+        vr: u32,
+        description: &'static str,
+        (get, set): (Getter<M, String>, Setter<M, String>),
+    ) -> Self {
+        let access = Access::String(get, Some(set));
         Self::new(name, vr, Causality::Parameter, None, description, access)
     }
 
@@ -181,12 +194,13 @@ impl<M> Declared<M> {
             Access::Real(get, _) => fmt_real(get(defaults, k)),
             Access::Integer(get, _) => get(defaults, k).to_string(),
             Access::Boolean(get) => get(defaults, k).to_string(),
+            Access::String(get, _) => get(defaults, k),
         })
     }
 }
 
 /// A type of variable values, and how its accessors are found.
-pub trait Value: Copy + Default {
+pub trait Value: Clone + Default {
     const TYPE: VarType;
     fn getter<M>(access: &Access<M>) -> Option<Getter<M, Self>>;
     fn setter<M>(access: &Access<M>) -> Option<Setter<M, Self>>;
@@ -215,6 +229,7 @@ macro_rules! settable_value {
 
 settable_value!(f64, Real);
 settable_value!(i32, Integer);
+settable_value!(String, String);
 
 impl Value for bool {
     const TYPE: VarType = VarType::Boolean;

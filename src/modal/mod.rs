@@ -682,6 +682,7 @@ impl ModeTable {
 }
 
 fn validate(scene: &SceneConfig, s: &ModalSettings) -> Result<(), SceneError> {
+    scene.require_rectangle("linear model")?;
     scene.validate_geometry()?;
     let bad = |parameter: &str, message: String| {
         Err(SceneError {

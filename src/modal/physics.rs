@@ -50,7 +50,8 @@ impl TankPhysics for ModalTank {
             | Quantity::PpeIterations
             | Quantity::WallContacts
             | Quantity::MaxCourant
-            | Quantity::MinPairDistance => 0.0,
+            | Quantity::MinPairDistance
+            | Quantity::InternalLoad(..) => 0.0,
         }
     }
 

@@ -62,6 +62,42 @@ impl Solver {
         (f, m)
     }
 
+    /// The fluid's load on each internal (baffle or obstacle), as [x, z, moment]: the force
+    /// in the tank frame \[N\] and its moment about the pivot [N m]. The pressure of each of
+    /// its wall-layer particles is carried to the surface in front of it, as a sensor carries
+    /// it (dp/dn = rho (g - a_wall) . n, on the wetted particles), and acts on the particle's
+    /// share of the face.
+    pub fn internal_loads(&self) -> Vec<[f64; 3]> {
+        let n = self.scene.geometry.internals.len();
+        let mut loads = vec![[0.0; 3]; n];
+        let Some(outline) = &self.outline else {
+            return loads;
+        };
+        let p = &self.particles;
+        let (sc, kin) = (&self.scene, &self.kinematics);
+        let g = Vec2::new(0.0, -sc.gravity);
+        for i in p.n_fluid..p.n_active() {
+            let patch = p.wall_patch[i - p.n_fluid];
+            let Some(edge) = outline.edges.get(patch.edge as usize) else {
+                continue;
+            };
+            if edge.body == 0 || p.pressure[i] <= 0.0 {
+                continue;
+            }
+            let surface = p.home(i) - edge.normal * patch.depth;
+            let g_rel = kin.rotate_to_tank(g - kin.acceleration_of(surface, sc.pivot));
+            let dp_dn = sc.density * g_rel.dot(&edge.normal);
+            let pressure = (p.pressure[i] - dp_dn * patch.depth).max(0.0);
+            let f = edge.normal * (pressure * patch.length * sc.tank_breadth);
+            let arm = surface - sc.pivot;
+            let load = &mut loads[edge.body - 1];
+            load[0] += f.x;
+            load[1] += f.y;
+            load[2] += arm.x * f.y - arm.y * f.x;
+        }
+        loads
+    }
+
     /// Free-surface elevation at each gauge from the liquid column above it: every fluid
     /// particle contributes l0^2 spread by a hat of half-width 2 l0 centred on the gauge, so the
     /// reading is the local water height like a capacitance probe's, robust to particle disorder

@@ -86,6 +86,7 @@ impl TankPhysics for ParticleTank {
             Quantity::ForceX => m.force.x,
             Quantity::ForceZ => m.force.y,
             Quantity::Moment => m.moment,
+            Quantity::InternalLoad(k, c) => r.internal_loads.get(k).map_or(0.0, |l| l[c]),
             Quantity::GaugeElevation(k) => m.gauge_elevation[k],
             Quantity::Steepness => self.steepness,
             Quantity::Substeps => r.substeps as f64,

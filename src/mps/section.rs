@@ -50,9 +50,14 @@ impl SectionLattice {
             rows,
             layer: vec![BEYOND; (columns * rows) as usize],
         };
+        // A point on a wall surface (within rounding) is wall: which side of an edge the
+        // crossing test puts it on depends on the edge's direction, and a section symmetric
+        // about its centre line must be filled symmetrically.
+        let on_surface = tank.wall_tolerance();
         for k in 0..rows {
             for i in 0..columns {
-                if outline.in_domain(lattice.point(lay, i, k)) {
+                let q = lattice.point(lay, i, k);
+                if outline.in_domain(q) && outline.nearest_edge(q).1 > on_surface {
                     lattice.layer[(k * columns + i) as usize] = 0;
                 }
             }

@@ -86,6 +86,9 @@ pub struct AdvanceReport {
     pub force: Vec2,
     /// Moment of the fluid on the tank about the pivot, mean over the interval [N m].
     pub moment: f64,
+    /// Per internal (baffle or obstacle): the fluid's force on it, tank frame \[N\], and its
+    /// moment about the pivot [N m], as [x, z, moment], mean over the interval.
+    pub internal_loads: Vec<[f64; 3]>,
     /// Wall-clock seconds spent in each phase of the sub-steps.
     pub profile: StepProfile,
 }
@@ -249,6 +252,7 @@ impl Solver {
         solver.last.sensor_max = p.clone();
         solver.last.sensor_mean = p;
         solver.last.min_pair_distance = 1.0;
+        solver.last.internal_loads = solver.internal_loads();
         // At rest the tank carries the fluid's weight.
         solver.last.force = Vec2::new(0.0, -fluid_mass * solver.scene.gravity);
         debug_assert_eq!(solver.last.sensor_max.len(), n_sensors);
@@ -398,6 +402,7 @@ impl Solver {
         let mut report = AdvanceReport {
             sensor_max: vec![f64::NEG_INFINITY; n_sensors],
             sensor_mean: vec![0.0; n_sensors],
+            internal_loads: vec![[0.0; 3]; self.scene.geometry.internals.len()],
             min_pair_distance: f64::INFINITY,
             ..Default::default()
         };
@@ -469,6 +474,11 @@ impl Solver {
                 report.sensor_max[k] = report.sensor_max[k].max(*pk);
                 report.sensor_mean[k] += pk * dt;
             }
+            for (sum, load) in report.internal_loads.iter_mut().zip(self.internal_loads()) {
+                for (s, l) in sum.iter_mut().zip(load) {
+                    *s += l * dt;
+                }
+            }
         }
         let span = self.time - start;
         if report.substeps == 0 || span <= 0.0 {
@@ -478,6 +488,7 @@ impl Solver {
             report.min_pair_distance = self.last.min_pair_distance;
             report.force = self.last.force;
             report.moment = self.last.moment;
+            report.internal_loads = self.internal_loads();
         } else {
             // A time mean never exceeds the maximum it averages; the clamp removes the rounding
             // of the weighted sum and of span against the sum of the sub-steps.
@@ -486,6 +497,9 @@ impl Solver {
             }
             report.force /= span;
             report.moment /= span;
+            for load in report.internal_loads.iter_mut().flatten() {
+                *load /= span;
+            }
         }
         self.last = report;
         Ok(())

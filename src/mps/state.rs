@@ -13,7 +13,7 @@ const MAGIC: &[u8; 8] = b"MPSTANK1";
 /// 2: the kept multigrid hierarchy's source matrix and counters follow the report.
 /// 3: particle ids follow the pressures (fluid particles are re-sorted by cell).
 /// 4: the report counts the wall guard's contacts.
-const VERSION: u32 = 5;
+const VERSION: u32 = 6;
 
 fn write_vecs(w: &mut Writer, v: &[Vec2]) {
     w.u64(v.len() as u64);
@@ -161,6 +161,7 @@ impl Solver {
         w.f64(l.moment);
         w.f64s(&l.sensor_max);
         w.f64s(&l.sensor_mean);
+        w.f64s(&l.internal_loads.concat());
         write_multigrid(&mut w, self.ppe_multigrid.as_ref());
         w.into_bytes()
     }
@@ -216,6 +217,12 @@ impl Solver {
         };
         last.sensor_max = r.f64s(ns, "sensor maxima")?;
         last.sensor_mean = r.f64s(ns, "sensor means")?;
+        let n_internals = self.scene.geometry.internals.len();
+        last.internal_loads = r
+            .f64s(3 * n_internals, "internal loads")?
+            .chunks(3)
+            .map(|c| [c[0], c[1], c[2]])
+            .collect();
         let multigrid = read_multigrid(&mut r, self.density_number.len())?;
         r.finish()?;
         self.time = time;

@@ -147,6 +147,7 @@ pub struct ShallowTank {
 impl ShallowTank {
     /// The tank at rest, its fill level (a dam-break column where the scene has one).
     pub fn new(scene: SceneConfig, settings: ShallowSettings) -> Result<Self, SceneError> {
+        scene.require_rectangle("shallow-water model")?;
         scene.validate_geometry()?;
         let bad = |parameter: &str, message: String| {
             Err(SceneError {

@@ -52,7 +52,8 @@ impl TankPhysics for ShallowTank {
             | Quantity::PpeIterations
             | Quantity::WallContacts
             | Quantity::MaxCourant
-            | Quantity::MinPairDistance => 0.0,
+            | Quantity::MinPairDistance
+            | Quantity::InternalLoad(..) => 0.0,
         }
     }
 

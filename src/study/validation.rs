@@ -380,12 +380,25 @@ pub fn sloshing_periods(settings: SolverSettings) -> Result<SloshingPeriods, Str
     sloshing_periods_in(tank(0.5, 0.25), settings)
 }
 
-/// [`sloshing_periods`] in any tank scene (its length and depth set the linear period).
+/// [`sloshing_periods`] in any rectangular tank scene (its length and depth set the linear
+/// period).
 pub fn sloshing_periods_in(
     scene: SceneConfig,
     settings: SolverSettings,
 ) -> Result<SloshingPeriods, String> {
     let exact = 2.0 * PI / sloshing_omega(&scene);
+    sloshing_periods_near(scene, settings, exact, &SLOSHING_BURST_AMPLITUDES)
+}
+
+/// [`sloshing_periods`] in a tank of any shape whose first period is `exact` by an independent
+/// computation, for members with the given burst amplitudes \[m\]: the bursts drive at that
+/// period and the fit starts from it.
+pub fn sloshing_periods_near(
+    scene: SceneConfig,
+    settings: SolverSettings,
+    exact: f64,
+    amplitudes: &[f64],
+) -> Result<SloshingPeriods, String> {
     let burst = 3.0 * exact;
     let end = burst + 3.0 * exact;
     let mut out = SloshingPeriods {
@@ -396,7 +409,7 @@ pub fn sloshing_periods_in(
         substeps: 0,
         fluid_particles: 0,
     };
-    for amplitude in SLOSHING_BURST_AMPLITUDES {
+    for &amplitude in amplitudes {
         let motion = ResonantBurst {
             amplitude,
             omega: 2.0 * PI / exact,

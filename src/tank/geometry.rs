@@ -434,13 +434,23 @@ impl Outline {
         contains(&self.section, q) && !self.solids.iter().any(|s| contains(s, q))
     }
 
-    /// The edge nearest to `q` and its distance.
+    /// The edge nearest to `q` and its distance. Where two edges are as near (a point off a
+    /// corner, within rounding), the more nearly horizontal one: the choice does not depend on
+    /// the order of the edges, so a shape symmetric about a vertical line keeps its symmetry.
     pub fn nearest_edge(&self, q: Vec2) -> (usize, f64) {
+        let tie = 1e-9 * self.edges.iter().map(|e| e.length()).fold(0.0, f64::max);
         self.edges
             .iter()
             .enumerate()
             .map(|(k, e)| (k, e.distance(q)))
-            .fold((0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a })
+            .fold((0, f64::INFINITY), |a, b| {
+                let flatter = self.edges[b.0].normal.y.abs() > self.edges[a.0].normal.y.abs();
+                if b.1 < a.1 - tie || (b.1 <= a.1 + tie && flatter) {
+                    b
+                } else {
+                    a
+                }
+            })
     }
 
     /// The edge a wall point lies on (within `tol`), the first one at a corner.

@@ -1,6 +1,7 @@
 //! Helpers shared by the physics tests: scenes and time series statistics.
 #![allow(dead_code, unused_imports)]
 
+use mps_tank::mps::kinematics::{TankKinematics, TankPose, smooth_ramp};
 use mps_tank::mps::scene::ParticleScene;
 use mps_tank::mps::{PressureScheme, SceneConfig, SchemeOptions, Solver, SolverSettings, Vec2};
 use mps_tank::study::validation;
@@ -43,3 +44,38 @@ pub fn calm_tank(depth: f64, sensor_z: &[f64]) -> SceneConfig {
 }
 
 pub use mps_tank::study::signal::{fit_damped_period, mean};
+
+/// Acceleration a0 switched on by a half-cosine over tau, then constant; exact x, v, a.
+pub fn uniform_acceleration(a0: f64, tau: f64) -> impl Fn(f64) -> TankKinematics {
+    move |t: f64| {
+        let k = std::f64::consts::PI / tau;
+        let (x, v, a) = if t < tau {
+            (
+                0.5 * a0 * (t * t / 2.0 + ((k * t).cos() - 1.0) / (k * k)),
+                0.5 * a0 * (t - (k * t).sin() / k),
+                0.5 * a0 * (1.0 - (k * t).cos()),
+            )
+        } else {
+            let (xt, vt) = (0.5 * a0 * (tau * tau / 2.0 - 2.0 / (k * k)), 0.5 * a0 * tau);
+            let d = t - tau;
+            (xt + vt * d + 0.5 * a0 * d * d, vt + a0 * d, a0)
+        };
+        TankKinematics {
+            pose: TankPose::new(x, 0.0, 0.0),
+            velocity: TankPose::new(v, 0.0, 0.0),
+            acceleration: TankPose::new(a, 0.0, 0.0),
+        }
+    }
+}
+
+/// A roll to theta0 by a smooth ramp over tau, then held; exact angle, rate and acceleration.
+pub fn roll_and_hold(theta0: f64, tau: f64) -> impl Fn(f64) -> TankKinematics {
+    move |t: f64| {
+        let (e, de, dde) = smooth_ramp(t, tau);
+        TankKinematics {
+            pose: TankPose::new(0.0, 0.0, theta0 * e),
+            velocity: TankPose::new(0.0, 0.0, theta0 * de),
+            acceleration: TankPose::new(0.0, 0.0, theta0 * dde),
+        }
+    }
+}

@@ -211,3 +211,46 @@ def test_a_bad_combination_names_the_parameter_and_its_range(start_values, param
     with pytest.raises(Exception):
         _open(start_values, messages)
     assert any(parameter in m and "must be" in m for m in messages), messages
+
+
+def test_a_chamfered_tank_with_a_baffle_is_set_by_strings_and_loads_its_baffle():
+    """tank.shape and tank.internals by fmi2SetString: an octagonal section with a baffle on its
+    bottom runs, carries its weight, its default sensors sit on its walls and read the liquid's
+    head, the baffle's load at rest is its top's weight and no net push; getString gives the
+    canonical text back."""
+    messages = []
+    start = {"tank.height": 0.7, "fluid.depth": 0.21, "tank.breadth": 1.0,
+             "tank.shape": "Chamfered 0.15  0.2", "tank.internals": "baffle 0.5 0 0.5 0.1 0.08"}
+    slave, vr = _open(start, messages)
+    try:
+        shape, internals = slave.getString([vr["tank.shape"], vr["tank.internals"]])
+        assert (shape, internals) == (b"chamfered 0.15 0.2", b"baffle 0.5 0 0.5 0.1 0.08")
+        for k in range(50):
+            slave.doStep(currentCommunicationPoint=k * 0.01, communicationStepSize=0.01)
+        fz, mass = slave.getReal([vr["force.z"], vr["fluid.mass"]])
+        assert abs(-fz - mass * G) < 0.01 * mass * G
+        # Sensor 1 defaults to (0, 0.7 / 12), below the chamfer's top: it moves onto the chamfer.
+        p1 = slave.getReal([vr["sensor[1].p_mean"]])[0]
+        assert 0.6 * RHO * G * 0.21 > p1 > 0.3 * RHO * G * 0.21, p1
+        bx, bz = slave.getReal([vr["internal[1].force_x"], vr["internal[1].force_z"]])
+        on_top = RHO * G * 0.08 * (0.21 - 0.1)
+        assert abs(bz + on_top) < 0.1 * on_top and abs(bx) < 0.1 * on_top, (bx, bz, on_top)
+        assert slave.getReal([vr["internal[2].force_x"]]) == [0.0]
+    finally:
+        slave.terminate()
+        slave.freeInstance()
+
+
+@pytest.mark.parametrize("start_values, parameter, words", [
+    ({"tank.shape": "hexagon"}, "tank.shape", "not a shape"),
+    ({"tank.shape": "polygon 0 0, 1 0.6, 1 0, 0 0.6"}, "tank.shape", "simple polygon"),
+    ({"tank.internals": "baffle 0.5 0 0.5 0.15 0.01"}, "tank.internals", "thickness"),
+    ({"tank.internals": "baffle 0.5 0 0.5 0.8 0.08"}, "tank.internals", "outside"),
+    ({"tank.shape": "chamfered 0.1 0.1", "solver.model": 1}, "tank.shape", "only the rectangle"),
+    ({"tank.internals": "baffle 0.5 0 0.5 0.1 0.08", "solver.model": 2}, "tank.internals", "no internals"),
+])
+def test_a_bad_shape_names_the_parameter_and_the_fault(start_values, parameter, words):
+    messages = []
+    with pytest.raises(Exception):
+        _open(start_values, messages)
+    assert any(parameter in m and words in m for m in messages), messages

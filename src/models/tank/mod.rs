@@ -173,6 +173,15 @@ impl CoSimModel for MpsTank {
         set(self, k, value)
     }
 
+    fn get_string(&self, vr: u32) -> String {
+        self.table.get(self, vr)
+    }
+
+    fn set_string(&mut self, vr: u32, value: String) -> Result<(), String> {
+        let (set, k) = self.table.setter(vr)?;
+        set(self, k, value)
+    }
+
     fn get_boolean(&self, vr: u32) -> bool {
         self.table.get(self, vr)
     }

@@ -12,6 +12,8 @@ use crate::shallow::{self, ShallowSettings, ShallowTank};
 
 pub const N_SENSORS: usize = default_probes::SENSORS;
 pub const N_GAUGES: usize = default_probes::GAUGE_X_FRACTION.len();
+/// Internals whose loads are outputs (`internal[k].*`); more may stand in the tank.
+pub const N_INTERNALS: usize = 4;
 /// Points of the surface profile output, equally spaced along the tank.
 pub const N_PROFILE: usize = 16;
 
@@ -117,8 +119,12 @@ impl TankParameters {
     /// Where sensor k is: each coordinate as set, or its default for this tank.
     pub fn sensor_position(&self, k: usize) -> Vec2 {
         let sc = &self.scene;
-        let default = default_probes::sensor(k, sc.tank_length, sc.tank_height);
         let set = sc.sensors[k];
+        let default = default_probes::sensor(k, sc.tank_length, sc.tank_height);
+        // Both coordinates left to the tank: on the nearest wall of a shaped section.
+        if set == Vec2::new(FOLLOWS_TANK, FOLLOWS_TANK) {
+            return sc.onto_wall(default);
+        }
         Vec2::new(
             if set.x == FOLLOWS_TANK {
                 default.x

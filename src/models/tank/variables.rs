@@ -3,7 +3,7 @@
 //! this list (`fmi2::table`).
 
 use super::MpsTank;
-use super::parameters::{MAX_THREADS, N_GAUGES, N_PROFILE, N_SENSORS, TankModel};
+use super::parameters::{MAX_THREADS, N_GAUGES, N_INTERNALS, N_PROFILE, N_SENSORS, TankModel};
 use crate::fmi2::table::Declared;
 
 /// A declaration of this model.
@@ -12,6 +12,8 @@ use crate::modal;
 use crate::mps::PressureScheme;
 use crate::physics::Quantity;
 use crate::shallow;
+use crate::tank::geometry::internals_text;
+use crate::tank::{Internal, SectionShape};
 
 /// Value reference of `motion.x`; `motion.z` and `motion.theta` follow it.
 pub const VR_MOTION: u32 = 200;
@@ -126,6 +128,34 @@ fn scene_parameters() -> Vec<D> {
             "Rotation pivot's height above the tank bottom (negative: below it, as a ship's roll \
              axis)",
             parameter!(scene.pivot.y),
+        ),
+        D::string_parameter(
+            "tank.shape",
+            1,
+            "Inner cross-section: rectangle; chamfered LOWER UPPER (45-degree chamfer legs, m; or \
+             LX LZ UX UZ); polygon X Z, X Z, ... (spanning the box)",
+            (
+                |m: &MpsTank, _| m.parameters.scene.geometry.shape.to_string(),
+                |m: &mut MpsTank, _, text| {
+                    m.parameters.scene.geometry.shape =
+                        SectionShape::parse(&text).map_err(|e| e.to_string())?;
+                    Ok(())
+                },
+            ),
+        ),
+        D::string_parameter(
+            "tank.internals",
+            2,
+            "Solids in the tank, ';' between them: baffle X1 Z1 X2 Z2 THICKNESS (m); obstacle X Z, \
+             X Z, ... (particle model only)",
+            (
+                |m: &MpsTank, _| internals_text(&m.parameters.scene.geometry.internals),
+                |m: &mut MpsTank, _, text| {
+                    m.parameters.scene.geometry.internals =
+                        Internal::parse_list(&text).map_err(|e| e.to_string())?;
+                    Ok(())
+                },
+            ),
         ),
         D::parameter(
             "particle.spacing",
@@ -453,6 +483,31 @@ fn outputs() -> Vec<D> {
              step)",
             measured!(Quantity::Moment),
         ),
+        D::output(
+            "internal[k].force_x",
+            410,
+            "N",
+            "Force of the fluid on the k-th of tank.internals (a baffle's load), tank frame x, \
+             mean over the step; part of force.x",
+            |m, k| m.read(Quantity::InternalLoad(k, 0)),
+        )
+        .indexed(N_INTERNALS, 3),
+        D::output(
+            "internal[k].force_z",
+            411,
+            "N",
+            "Force of the fluid on the k-th internal, tank frame z (mean over the step)",
+            |m, k| m.read(Quantity::InternalLoad(k, 1)),
+        )
+        .indexed(N_INTERNALS, 3),
+        D::output(
+            "internal[k].moment_y",
+            412,
+            "N.m",
+            "Moment of that force about the pivot, positive as theta (mean over the step)",
+            |m, k| m.read(Quantity::InternalLoad(k, 2)),
+        )
+        .indexed(N_INTERNALS, 3),
         D::output(
             "gauge[k].elevation",
             340,
