@@ -111,7 +111,11 @@ fn run(path: &Path) -> Result<(), Box<dyn std::error::Error>> {
     writeln!(
         series,
         "{}",
-        output::timeseries_header(study.scene.sensors.len(), study.scene.gauges.len())
+        output::timeseries_header(
+            study.scene.sensors.len(),
+            study.scene.gauges.len(),
+            study.scene.geometry.internals.len(),
+        )
     )?;
     writeln!(series, "{}", output::timeseries_row(&solver))?;
     let mut frames = Vec::new();

@@ -7,13 +7,20 @@ use std::fmt::Write as _;
 use std::io::Write;
 use std::path::Path;
 
-/// Header of the time-series CSV for `n_sensors` sensors and `n_gauges` gauges.
-pub fn timeseries_header(n_sensors: usize, n_gauges: usize) -> String {
+/// Header of the time-series CSV for `n_sensors` sensors, `n_gauges` gauges and
+/// `n_internals` internals.
+pub fn timeseries_header(n_sensors: usize, n_gauges: usize, n_internals: usize) -> String {
     let mut h = String::from("time");
     for k in 1..=n_sensors {
         let _ = write!(h, ",sensor[{k}].p,sensor[{k}].p_max,sensor[{k}].p_mean");
     }
     h += ",force.x,force.z,moment.y";
+    for k in 1..=n_internals {
+        let _ = write!(
+            h,
+            ",internal[{k}].force_x,internal[{k}].force_z,internal[{k}].moment_y"
+        );
+    }
     for k in 1..=n_gauges {
         let _ = write!(h, ",gauge[{k}].elevation");
     }
@@ -34,6 +41,9 @@ pub fn timeseries_row(s: &Solver) -> String {
         );
     }
     let _ = write!(row, ",{},{},{}", m.force.x, m.force.y, m.moment);
+    for [fx, fz, my] in &r.internal_loads {
+        let _ = write!(row, ",{fx},{fz},{my}");
+    }
     for g in &m.gauge_elevation {
         let _ = write!(row, ",{g}");
     }

@@ -316,6 +316,25 @@ mod tests {
     use super::*;
     use crate::mps::SchemeOptions;
 
+    #[test]
+    fn every_example_scene_file_loads_and_builds() {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
+        let mut scenes = 0;
+        for entry in std::fs::read_dir(&dir).unwrap() {
+            let path = entry.unwrap().path();
+            let text = std::fs::read_to_string(&path).unwrap_or_default();
+            // Scene files have a [tank] table; the sweep definitions beside them do not.
+            if path.extension().is_some_and(|e| e == "toml") && text.contains("[tank]") {
+                let study =
+                    Study::load(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+                crate::mps::Solver::new(study.scene, study.settings)
+                    .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+                scenes += 1;
+            }
+        }
+        assert!(scenes >= 5, "{scenes} scene files");
+    }
+
     const SCENE: &str = r#"
         [tank]
         length = 1.0
