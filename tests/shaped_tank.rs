@@ -4,7 +4,8 @@
 //! pressures on the sloped chamfers, on both faces of the baffle and on the bottom against
 //! hydrostatics within 3 %, the force on the tank against the weight of the fluid within 1 %,
 //! the weight the particles carry against the fill's exact area within 1 %, and no particle
-//! lost; at rest the baffle's net horizontal load below 1 % of the hydrostatic load on one face
+//! lost, the gauges (also over a chamfer and over the baffle) at the fill level within a
+//! spacing; at rest the baffle's net horizontal load below 1 % of the hydrostatic load on one face
 //! and its vertical load within 3 % of the liquid's weight on its top. Moving: the mean force
 //! under a 0.1 g sway acceleration within 2 % of -m a with the baffle in the tank, and the
 //! octagon's moment rolled to 5 degrees and held within 5 % of hydrostatics (the tilted level
@@ -32,7 +33,7 @@ fn lng() -> SceneConfig {
             Vec2::new(0.3, 0.0),
             Vec2::new(0.5, 0.0),
         ],
-        gauges: vec![0.3, 0.5, 0.7],
+        gauges: vec![0.05, 0.3, 0.5, 0.95],
         geometry: TankGeometry {
             shape: SectionShape::Chamfered {
                 lower: (0.15, 0.15),
@@ -69,7 +70,7 @@ fn baffled() -> SceneConfig {
             Vec2::new(0.0, 0.1),
             Vec2::new(1.0, 0.1),
         ],
-        gauges: vec![0.25, 0.75],
+        gauges: vec![0.25, 0.5, 0.75],
         geometry: TankGeometry {
             shape: SectionShape::Rectangle,
             internals: vec![Internal::Baffle {
@@ -132,6 +133,11 @@ fn check_at_rest(name: &str, scene: SceneConfig, l0: f64) {
             100.0 * err
         );
         assert!(err.abs() < 0.03, "{name} l0 {l0} sensor {at:?}");
+    }
+    // Gauges over a chamfer or the baffle read the level, not the liquid's thickness there.
+    for (x, e) in s.scene().gauges.iter().zip(s.measure().gauge_elevation) {
+        println!("{name} l0 {l0}: gauge at x = {x}: {e:.4} m (fill {h})");
+        assert!((e - h).abs() <= l0, "{name}: gauge at {x} reads {e}");
     }
     let weight = carried * g;
     let err = -mean(&fz_hist) / weight - 1.0;

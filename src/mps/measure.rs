@@ -101,7 +101,8 @@ impl Solver {
     /// Free-surface elevation at each gauge from the liquid column above it: every fluid
     /// particle contributes l0^2 spread by a hat of half-width 2 l0 centred on the gauge, so the
     /// reading is the local water height like a capacitance probe's, robust to particle disorder
-    /// (a single particle moves it by at most l0 / 2).
+    /// (a single particle moves it by at most l0 / 2). In a shaped section the column stands on
+    /// the section's bottom at the gauge and around the internals it meets.
     pub fn gauge_elevations(&self) -> Vec<f64> {
         self.surface_elevations(&self.scene.gauges)
     }
@@ -117,12 +118,17 @@ impl Solver {
             .collect();
         xs.iter()
             .map(|&g| {
-                tank.iter()
+                let column = tank
+                    .iter()
                     .map(|&x| (1.0 - (x - g).abs() / half).max(0.0))
                     .sum::<f64>()
                     * l0
                     * l0
-                    / half
+                    / half;
+                match &self.outline {
+                    Some(o) => o.level_above(g, column),
+                    None => column,
+                }
             })
             .collect()
     }

@@ -482,6 +482,38 @@ impl Outline {
     }
 }
 
+impl Outline {
+    /// The level a liquid column of `thickness` reaches on the vertical line at `x`: from the
+    /// section's bottom there, stepping over each internal the line crosses below it.
+    pub fn level_above(&self, x: f64, thickness: f64) -> f64 {
+        let mut level = self.bottom_at(x).unwrap_or(0.0) + thickness;
+        let mut chords: Vec<(f64, f64)> = self
+            .solids
+            .iter()
+            .filter_map(|s| vertical_chord(s, x))
+            .collect();
+        chords.sort_by(|a, b| a.0.total_cmp(&b.0));
+        for (lo, hi) in chords {
+            if lo < level {
+                level += hi - lo;
+            }
+        }
+        level
+    }
+}
+
+/// The lowest and highest z where the vertical line at `x` meets a polygon, if it does.
+fn vertical_chord(poly: &[Vec2], x: f64) -> Option<(f64, f64)> {
+    section_edges(poly)
+        .filter_map(|(a, b)| {
+            let (lo, hi) = (a.x.min(b.x), a.x.max(b.x));
+            (x >= lo && x <= hi && hi > lo).then(|| a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x))
+        })
+        .fold(None, |acc: Option<(f64, f64)>, z| {
+            Some(acc.map_or((z, z), |(l, h)| (l.min(z), h.max(z))))
+        })
+}
+
 /// Parses the list of numbers in `text` (separated by spaces or commas).
 fn numbers(name: &str, text: &str) -> Result<Vec<f64>, SceneError> {
     text.split(|c: char| c.is_whitespace() || c == ',')
@@ -699,6 +731,8 @@ mod tests {
             assert!(o.in_domain(mid - e.normal * 1e-6) && !o.in_domain(mid + e.normal * 1e-6));
         }
         assert!((o.bottom_at(0.05).unwrap() - 0.1).abs() < 1e-12);
+        // A column of 0.1 m over the chamfer stands on it.
+        assert!((o.level_above(0.05, 0.1) - 0.2).abs() < 1e-12);
         assert_eq!(o.bottom_at(0.5), Some(0.0));
     }
 
@@ -725,6 +759,10 @@ mod tests {
             }
         }
         assert!((g.internals[0].thinnest() - 0.02).abs() < 1e-12);
+        // Over the baffle a 0.15 m column stands on its top; over the obstacle it steps over it.
+        assert!((o.level_above(0.5, 0.15) - 0.3).abs() < 1e-12);
+        assert!((o.level_above(0.25, 0.35) - 0.45).abs() < 1e-12);
+        assert!((o.level_above(0.25, 0.2) - 0.2).abs() < 1e-12);
         let (a, _) = o.area_below(Vec2::new(0.0, 1.0), 0.3);
         assert!((a - (0.3 - 0.02 * 0.15)).abs() < 1e-12);
     }
