@@ -91,9 +91,7 @@ pub fn frozen_liquid_loads(
     fluid: CarriedFluid,
     kin: &TankKinematics,
 ) -> (Vec2, f64) {
-    let (length, depth, mass) = (fluid.length, scene.fluid_depth, fluid.mass);
-    let centroid = Vec2::new(0.5 * length, 0.5 * depth);
-    let inertia = mass * (length * length + depth * depth) / 12.0;
+    let (centroid, inertia, mass) = (fluid.centroid, fluid.inertia, fluid.mass);
     let arm = kin.rotate_to_inertial(centroid - scene.pivot);
     let accelerated = kin.acceleration_of(centroid, scene.pivot) + Vec2::new(0.0, scene.gravity);
     let force = -accelerated * mass;
@@ -141,10 +139,7 @@ mod tests {
             pose: TankPose::new(0.0, 0.0, theta),
             ..Default::default()
         };
-        let fluid = CarriedFluid {
-            length: 1.0,
-            mass: 1000.0 * 0.3 * 0.1,
-        };
+        let fluid = CarriedFluid::block(1.0, scene.fluid_depth, 1000.0 * 0.3 * 0.1);
         let weight = fluid.mass * scene.gravity;
         let (f, m) = frozen_liquid_loads(&scene, fluid, &held);
         // The centroid 0.15 m above the pivot swings to x = -0.15 sin(theta): the weight there
@@ -178,10 +173,7 @@ mod tests {
     #[test]
     fn the_step_mean_of_a_held_pose_is_its_value() {
         let scene = SceneConfig::default();
-        let fluid = CarriedFluid {
-            length: 1.0,
-            mass: 30.0,
-        };
+        let fluid = CarriedFluid::block(1.0, scene.fluid_depth, 30.0);
         let tilt = |_t: f64| TankKinematics {
             pose: TankPose::new(0.0, 0.0, 0.1),
             ..Default::default()

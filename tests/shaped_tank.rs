@@ -101,7 +101,18 @@ fn check_at_rest(name: &str, scene: SceneConfig, l0: f64) {
     let sensors = scene.sensors.clone();
     let baffle = scene.geometry.internals.first().cloned();
     let breadth = scene.tank_breadth;
+    let fill_centroid = {
+        let o = scene.outline().expect("shaped").expect("valid");
+        o.area_below(Vec2::new(0.0, 1.0), h).1
+    };
     let mut s = Solver::new(scene, options).expect("valid scene");
+    // The liquid as a rigid body (the frozen.* outputs): the lattice's centroid is the fill's.
+    let centroid = s.carried_fluid().centroid;
+    println!("{name} l0 {l0}: carried centroid {centroid:?} vs the fill's {fill_centroid:?}");
+    assert!(
+        (centroid - fill_centroid).norm() < 0.2 * l0,
+        "{name}: centroid"
+    );
     let n_fluid = s.particles().n_fluid;
     let (mut p_hist, mut fz_hist) = (vec![Vec::new(); sensors.len()], Vec::new());
     let mut loads = Vec::new();

@@ -12,10 +12,8 @@ impl TankPhysics for ModalTank {
 
     /// The whole tank's fill, exactly (the linear model takes no dam break).
     fn carried_fluid(&self) -> CarriedFluid {
-        CarriedFluid {
-            length: self.scene.fill_length(),
-            mass: self.scene.fill_mass(),
-        }
+        let sc = &self.scene;
+        CarriedFluid::block(sc.fill_length(), sc.fluid_depth, sc.fill_mass())
     }
 
     fn kinematics(&self) -> TankKinematics {

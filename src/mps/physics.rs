@@ -46,10 +46,7 @@ impl ParticleTank {
 impl TankPhysics for ParticleTank {
     /// The fill as the lattice carries it.
     fn carried_fluid(&self) -> CarriedFluid {
-        CarriedFluid {
-            length: self.solver.fluid_column(),
-            mass: self.solver.fluid_mass(),
-        }
+        *self.solver.carried_fluid()
     }
 
     fn scene(&self) -> &SceneConfig {

@@ -18,7 +18,7 @@ use super::scheme::{self, Relaxation, SchemeOptions, SourceModel};
 use super::sensor::Sensor;
 use super::step::SubstepFailure;
 use super::{DIM, Vec2};
-use crate::tank::Outline;
+use crate::tank::{CarriedFluid, Outline};
 use rayon::prelude::*;
 use std::sync::{Arc, Mutex};
 
@@ -146,6 +146,8 @@ pub struct Solver {
     pub(crate) sensors: Vec<Sensor>,
     /// The section and internals of a shaped tank (None for the rectangle).
     pub(crate) outline: Option<Outline>,
+    /// The fluid the particles carry, as a rigid body at rest (derived from the scene once).
+    pub(crate) carried: CarriedFluid,
     /// The multigrid hierarchy kept across sub-steps (part of the state: it shapes the PCG
     /// iterates, so a restored state needs it to continue bit for bit).
     pub(crate) ppe_multigrid: Option<FrozenMultigrid>,
@@ -191,8 +193,16 @@ impl Solver {
         let layout = filled.layout();
         let lattice = LatticeConstants::for_lattice(DIM, layout.l0, settings.scheme.kernel_radius);
         let mut particles = filled.build_particles();
-        let fluid_mass = filled.fluid_mass();
         let outline = scene.outline().transpose()?;
+        let carried = match outline {
+            None => CarriedFluid::block(
+                filled.effective_column(),
+                scene.fluid_depth,
+                filled.fluid_mass(),
+            ),
+            Some(_) => lattice_fluid(&particles.position[..particles.n_fluid], &layout, &scene),
+        };
+        let fluid_mass = carried.mass;
         let sensors = Sensor::place_all(&scene, &layout, &particles, outline.as_ref());
         // Hydrostatic start: the first solve then only corrects, and outputs at t = 0 make sense.
         let top = scene.fluid_depth - 0.5 * layout.dz;
@@ -244,6 +254,7 @@ impl Solver {
             last: AdvanceReport::default(),
             sensors,
             outline,
+            carried,
             ppe_multigrid: None,
             pool: Arc::new(pool),
             pool_turn: Arc::new(Mutex::new(())),
@@ -301,12 +312,12 @@ impl Solver {
     /// The fluid's mass \[kg\] for the tank's breadth: what the particles carry (a dam-break
     /// column rounded to whole particles).
     pub fn fluid_mass(&self) -> f64 {
-        ParticleScene::new(&self.scene, self.settings.spacing).fluid_mass()
+        self.carried.mass
     }
 
-    /// The fluid's length along the bottom as the lattice carries it \[m\].
-    pub fn fluid_column(&self) -> f64 {
-        ParticleScene::new(&self.scene, self.settings.spacing).effective_column()
+    /// The fluid the particles carry as a rigid body: mass, centroid and inertia at rest.
+    pub fn carried_fluid(&self) -> &CarriedFluid {
+        &self.carried
     }
 
     /// Mass of one fluid particle \[kg\]: l0^2 of liquid for the tank's breadth.
@@ -605,6 +616,21 @@ impl Solver {
                 )
             })
             .collect()
+    }
+}
+
+/// The liquid of fluid particles on the lattice as a rigid body: each carries dx dz of it, with
+/// the inertia of its own cell about its centre.
+fn lattice_fluid(fluid: &[Vec2], lay: &ParticleLayout, scene: &SceneConfig) -> CarriedFluid {
+    let n = fluid.len().max(1) as f64;
+    let cell_mass = scene.density * lay.dx * lay.dz * scene.tank_breadth;
+    let centroid = fluid.iter().sum::<Vec2>() / n;
+    let spread: f64 = fluid.iter().map(|q| (q - centroid).norm_squared()).sum();
+    let own = (lay.dx * lay.dx + lay.dz * lay.dz) / 12.0;
+    CarriedFluid {
+        mass: cell_mass * fluid.len() as f64,
+        centroid,
+        inertia: cell_mass * (spread + own * fluid.len() as f64),
     }
 }
 

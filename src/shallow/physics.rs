@@ -14,10 +14,11 @@ impl TankPhysics for ShallowTank {
     fn carried_fluid(&self) -> CarriedFluid {
         let sc = &self.scene;
         let volume = self.volume();
-        CarriedFluid {
-            length: volume / sc.fluid_depth,
-            mass: sc.density * volume * sc.tank_breadth,
-        }
+        CarriedFluid::block(
+            volume / sc.fluid_depth,
+            sc.fluid_depth,
+            sc.density * volume * sc.tank_breadth,
+        )
     }
 
     fn kinematics(&self) -> TankKinematics {

@@ -392,10 +392,25 @@ impl SceneConfig {
     }
 }
 
-/// The fluid a model carries: the length of its fill along the bottom and its mass, for the
-/// tank's breadth (the particle model's lattice rounds a dam-break column to whole particles).
+/// The fluid a model carries, as a rigid body: its mass, centroid (tank frame) and moment of
+/// inertia about the centroid, for the tank's breadth (the particle model's lattice rounds a
+/// dam-break column to whole particles and a shaped section to its lattice).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CarriedFluid {
-    pub length: f64,
     pub mass: f64,
+    pub centroid: Vec2,
+    /// \[kg m2\]
+    pub inertia: f64,
+}
+
+impl CarriedFluid {
+    /// A rectangular block of liquid `length` along the bottom from the left wall and `depth`
+    /// high.
+    pub fn block(length: f64, depth: f64, mass: f64) -> Self {
+        Self {
+            mass,
+            centroid: Vec2::new(0.5 * length, 0.5 * depth),
+            inertia: mass * (length * length + depth * depth) / 12.0,
+        }
+    }
 }
