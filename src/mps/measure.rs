@@ -70,7 +70,8 @@ impl Solver {
     pub fn internal_loads(&self) -> Vec<[f64; 3]> {
         let n = self.scene.geometry.internals.len();
         let mut loads = vec![[0.0; 3]; n];
-        let Some(outline) = &self.outline else {
+        // Called every sub-step: a section without internals has nothing to sum.
+        let (Some(outline), true) = (&self.outline, n > 0) else {
             return loads;
         };
         let p = &self.particles;

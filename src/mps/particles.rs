@@ -53,6 +53,31 @@ pub struct WallPatch {
 }
 
 impl Particles {
+    /// Particles at rest in the tank frame: the fluid's, then the boundary's (the wall layer,
+    /// one entry of `wall_normal` and `wall_patch` each, then the dummies).
+    pub fn at_rest(
+        fluid: Vec<Vec2>,
+        boundary_home: Vec<Vec2>,
+        wall_normal: Vec<Vec2>,
+        wall_patch: Vec<WallPatch>,
+    ) -> Self {
+        let (n_fluid, n_wall) = (fluid.len(), wall_normal.len());
+        let mut position = fluid;
+        position.extend_from_slice(&boundary_home);
+        let n = position.len();
+        Self {
+            velocity: vec![Vec2::zeros(); n],
+            pressure: vec![0.0; n],
+            position,
+            id: (0..n as u32).collect(),
+            n_fluid,
+            n_wall,
+            boundary_home,
+            wall_normal,
+            wall_patch,
+        }
+    }
+
     pub fn len(&self) -> usize {
         self.position.len()
     }

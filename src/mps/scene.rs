@@ -230,7 +230,6 @@ impl<'a> ParticleScene<'a> {
                 ));
             }
         }
-        let n_fluid = position.len();
 
         // Boundary particles on a tensor grid: columns dx apart everywhere; rows wall_dz apart
         // beside the side walls, dz apart below the bottom and above the roof.
@@ -293,20 +292,7 @@ impl<'a> ParticleScene<'a> {
                 }
             }
         }
-        let n_wall = wall_normal.len();
-        position.extend_from_slice(&boundary_home);
-        let n = position.len();
-        Particles {
-            velocity: vec![Vec2::zeros(); n],
-            pressure: vec![0.0; n],
-            position,
-            id: (0..n as u32).collect(),
-            n_fluid,
-            n_wall,
-            boundary_home,
-            wall_normal,
-            wall_patch,
-        }
+        Particles::at_rest(position, boundary_home, wall_normal, wall_patch)
     }
 }
 

@@ -144,11 +144,10 @@ pub fn fluid_count(tank: &SceneConfig, outline: &Outline, lay: &ParticleLayout) 
 /// then the dummies, each in lattice order.
 pub fn build(tank: &SceneConfig, outline: &Outline, lay: &ParticleLayout) -> Particles {
     let lattice = SectionLattice::new(tank, outline, lay);
-    let mut position: Vec<Vec2> = lattice
+    let fluid: Vec<Vec2> = lattice
         .points_in_layer(lay, 0)
         .filter(|q| in_fill(tank, *q))
         .collect();
-    let n_fluid = position.len();
     let wall: Vec<Vec2> = lattice.points_in_layer(lay, 1).collect();
     let faces: Vec<bool> = lattice.faces_in_layer_one().collect();
     let nearest: Vec<usize> = wall.iter().map(|q| outline.nearest_edge(*q).0).collect();
@@ -179,20 +178,7 @@ pub fn build(tank: &SceneConfig, outline: &Outline, lay: &ParticleLayout) -> Par
     for d in 2..=(1 + DUMMY_LAYERS) as u8 {
         boundary_home.extend(lattice.points_in_layer(lay, d));
     }
-    let n_wall = wall_normal.len();
-    position.extend_from_slice(&boundary_home);
-    let n = position.len();
-    Particles {
-        velocity: vec![Vec2::zeros(); n],
-        pressure: vec![0.0; n],
-        position,
-        id: (0..n as u32).collect(),
-        n_fluid,
-        n_wall,
-        boundary_home,
-        wall_normal,
-        wall_patch,
-    }
+    Particles::at_rest(fluid, boundary_home, wall_normal, wall_patch)
 }
 
 /// The narrowest internal and the narrowest gap of liquid between solids that particles at

@@ -473,12 +473,7 @@ impl Outline {
     /// The lowest z of the liquid's space on the vertical line at `x` (the section's bottom
     /// there), None if the line misses the section.
     pub fn bottom_at(&self, x: f64) -> Option<f64> {
-        section_edges(&self.section)
-            .filter_map(|(a, b)| {
-                let (lo, hi) = (a.x.min(b.x), a.x.max(b.x));
-                (x >= lo && x <= hi && hi > lo).then(|| a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x))
-            })
-            .reduce(f64::min)
+        vertical_chord(&self.section, x).map(|(lo, _)| lo)
     }
 }
 
