@@ -10,7 +10,7 @@ mod common;
 use common::*;
 use mps_tank::mps::{PressureScheme, SceneConfig, Vec2};
 use mps_tank::study::validation::sloshing_periods_near;
-use mps_tank::tank::{Internal, SectionShape, TankGeometry};
+use mps_tank::tank::Internal;
 
 /// Burst amplitudes of the ensemble's members \[m\].
 const MEMBERS: [f64; 3] = [0.0090, 0.0098, 0.0106];
@@ -42,23 +42,6 @@ fn check(case: &str, scene: SceneConfig) {
     assert!(r.mean_error().abs() < 0.03, "{case}");
 }
 
-fn tank_with(internals: Vec<Internal>) -> SceneConfig {
-    SceneConfig {
-        tank_length: 1.0,
-        tank_height: 0.6,
-        tank_breadth: 1.0,
-        fluid_depth: 0.3,
-        pivot: Vec2::new(0.5, 0.0),
-        sensors: vec![],
-        gauges: vec![],
-        geometry: TankGeometry {
-            shape: SectionShape::Rectangle,
-            internals,
-        },
-        ..Default::default()
-    }
-}
-
 fn plate(z_lo: f64, z_hi: f64) -> Internal {
     Internal::Baffle {
         from: Vec2::new(0.5, z_lo),
@@ -69,32 +52,15 @@ fn plate(z_lo: f64, z_hi: f64) -> Internal {
 
 #[test]
 fn the_octagonal_section_sloshes_at_its_potential_flow_period() {
-    let scene = SceneConfig {
-        tank_length: 1.0,
-        tank_height: 0.7,
-        tank_breadth: 1.0,
-        fluid_depth: 0.21,
-        pivot: Vec2::new(0.5, 0.0),
-        sensors: vec![],
-        gauges: vec![],
-        geometry: TankGeometry {
-            shape: SectionShape::Chamfered {
-                lower: (0.15, 0.15),
-                upper: (0.2, 0.2),
-            },
-            internals: vec![],
-        },
-        ..Default::default()
-    };
-    check("octagon", scene);
+    check("octagon", octagon_tank());
 }
 
 #[test]
 fn a_bottom_mounted_baffle_lengthens_the_period_as_potential_flow_says() {
-    check("bottom_baffle_thick", tank_with(vec![plate(0.0, 0.15)]));
+    check("bottom_baffle_thick", box_with(vec![plate(0.0, 0.15)]));
 }
 
 #[test]
 fn a_surface_piercing_baffle_lengthens_the_period_as_potential_flow_says() {
-    check("piercing_baffle_thick", tank_with(vec![plate(0.15, 0.6)]));
+    check("piercing_baffle_thick", box_with(vec![plate(0.15, 0.6)]));
 }

@@ -15,18 +15,13 @@ mod common;
 use common::*;
 use mps_tank::mps::kinematics::AtRest;
 use mps_tank::mps::{PressureScheme, SceneConfig, Solver, Vec2};
-use mps_tank::tank::{Internal, SectionShape, TankGeometry};
+use mps_tank::tank::Internal;
 
 /// The octagonal section with sensors halfway down each lower chamfer and on the bottom. (The
 /// side walls are wet only 6 cm up, where 3 cm below the surface the scheme reads 5.7 % low,
 /// as in the rectangle at the same depth: the free surface's, not the shape's.)
 fn lng() -> SceneConfig {
     SceneConfig {
-        tank_length: 1.0,
-        tank_height: 0.7,
-        tank_breadth: 1.0,
-        fluid_depth: 0.21,
-        pivot: Vec2::new(0.5, 0.0),
         sensors: vec![
             Vec2::new(0.075, 0.075),
             Vec2::new(0.925, 0.075),
@@ -34,14 +29,7 @@ fn lng() -> SceneConfig {
             Vec2::new(0.5, 0.0),
         ],
         gauges: vec![0.05, 0.3, 0.5, 0.95],
-        geometry: TankGeometry {
-            shape: SectionShape::Chamfered {
-                lower: (0.15, 0.15),
-                upper: (0.2, 0.2),
-            },
-            internals: vec![],
-        },
-        ..Default::default()
+        ..octagon_tank()
     }
 }
 
@@ -55,11 +43,6 @@ const BAFFLE_THICKNESS: f64 = 0.04;
 fn baffled() -> SceneConfig {
     let t = 0.5 * BAFFLE_THICKNESS;
     SceneConfig {
-        tank_length: 1.0,
-        tank_height: 0.6,
-        tank_breadth: 1.0,
-        fluid_depth: 0.3,
-        pivot: Vec2::new(0.5, 0.0),
         sensors: vec![
             Vec2::new(0.5 - t, 0.05),
             Vec2::new(0.5 + t, 0.05),
@@ -71,15 +54,11 @@ fn baffled() -> SceneConfig {
             Vec2::new(1.0, 0.1),
         ],
         gauges: vec![0.25, 0.5, 0.75],
-        geometry: TankGeometry {
-            shape: SectionShape::Rectangle,
-            internals: vec![Internal::Baffle {
-                from: Vec2::new(0.5, 0.0),
-                to: Vec2::new(0.5, 0.15),
-                thickness: BAFFLE_THICKNESS,
-            }],
-        },
-        ..Default::default()
+        ..box_with(vec![Internal::Baffle {
+            from: Vec2::new(0.5, 0.0),
+            to: Vec2::new(0.5, 0.15),
+            thickness: BAFFLE_THICKNESS,
+        }])
     }
 }
 

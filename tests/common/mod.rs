@@ -5,6 +5,7 @@ use mps_tank::mps::kinematics::{TankKinematics, TankPose, smooth_ramp};
 use mps_tank::mps::scene::ParticleScene;
 use mps_tank::mps::{PressureScheme, SceneConfig, SchemeOptions, Solver, SolverSettings, Vec2};
 use mps_tank::study::validation;
+use mps_tank::tank::{Internal, SectionShape, TankGeometry};
 
 /// The settings of `scheme` in `scene` at spacing `l0` (the impact scheme's sound speed follows
 /// its fill).
@@ -77,5 +78,47 @@ pub fn roll_and_hold(theta0: f64, tau: f64) -> impl Fn(f64) -> TankKinematics {
             velocity: TankPose::new(0.0, 0.0, theta0 * de),
             acceleration: TankPose::new(0.0, 0.0, theta0 * dde),
         }
+    }
+}
+
+/// The octagonal LNG-type section of the shaped-tank tests: 1.0 m x 0.7 m, 45-degree chamfers of
+/// 0.15 m at the bottom and 0.2 m at the top, filled to 30 % of its height, breadth 1 m, pivot
+/// at the bottom centre, no probes.
+pub fn octagon_tank() -> SceneConfig {
+    SceneConfig {
+        tank_length: 1.0,
+        tank_height: 0.7,
+        tank_breadth: 1.0,
+        fluid_depth: 0.21,
+        pivot: Vec2::new(0.5, 0.0),
+        sensors: vec![],
+        gauges: vec![],
+        geometry: TankGeometry {
+            shape: SectionShape::Chamfered {
+                lower: (0.15, 0.15),
+                upper: (0.2, 0.2),
+            },
+            internals: vec![],
+        },
+        ..Default::default()
+    }
+}
+
+/// The 1 m x 0.6 m tank filled to 0.3 m with the given internals, breadth 1 m, pivot at the
+/// bottom centre, no probes.
+pub fn box_with(internals: Vec<Internal>) -> SceneConfig {
+    SceneConfig {
+        tank_length: 1.0,
+        tank_height: 0.6,
+        tank_breadth: 1.0,
+        fluid_depth: 0.3,
+        pivot: Vec2::new(0.5, 0.0),
+        sensors: vec![],
+        gauges: vec![],
+        geometry: TankGeometry {
+            shape: SectionShape::Rectangle,
+            internals,
+        },
+        ..Default::default()
     }
 }
