@@ -3,9 +3,10 @@
 //! (0.8 m x 0.45 m, 0.3 m breadth, 0.12 m of water, pivot 0.35 m below the bottom) rolled 5
 //! degrees at its first sloshing period (1.53 s), stepped at 10 ms through the FMI layer with
 //! the Rust `fmi` crate (fmi2SetReal of the roll, fmi2DoStep, fmi2GetReal of the moment). For
-//! 32, 64 (the default), 128 and 256 cells: wall time per simulated
-//! second (median of the simulated seconds of 3 runs of 30 s), times faster than real time, and
-//! the roll moment's first-harmonic amplitude over the last 10 s. Run scripts/build-fmu first.
+//! 32, 64 (the default), 128 and 256 cells, with the dispersive correction (the default) and
+//! without (shallow.dispersion = 0), their runs interleaved: wall time per simulated second
+//! (median of the simulated seconds of 3 runs of 30 s), times faster than real time, and the
+//! roll moment's first-harmonic amplitude over the last 10 s. Run scripts/build-fmu first.
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
@@ -49,8 +50,8 @@ fn main() {
         "shallow-water model through the FMI layer (fmi crate), the anti-roll tank rolled 5 degrees at 1.53 s, {h} s steps, {simulated} s simulated"
     );
     println!(
-        "{:>6} {:>14} {:>14} {:>22}",
-        "cells", "us per sim. s", "x real time", "moment amplitude [N m]"
+        "{:>6} {:>10} {:>14} {:>14} {:>22}",
+        "cells", "dispersion", "us per sim. s", "x real time", "moment amplitude [N m]"
     );
     let names = [
         "tank.length",
@@ -61,22 +62,28 @@ fn main() {
     ];
     let values = [0.8, 0.45, 0.3, 0.12, -0.35];
     let starts: Vec<u32> = names.iter().map(|n| vr(&import, n)).collect();
-    let (model, cells) = (vr(&import, "solver.model"), vr(&import, "shallow.cells"));
+    let integers = [
+        vr(&import, "solver.model"),
+        vr(&import, "shallow.cells"),
+        vr(&import, "shallow.dispersion"),
+    ];
     let (theta, moment) = (vr(&import, "motion.theta"), vr(&import, "moment.y"));
     for n in [32, 64, 128, 256] {
-        let mut times = Vec::new();
-        let mut amp = 0.0;
-        for run in 0..3 {
+        let mut times = [Vec::new(), Vec::new()];
+        let mut amp = [0.0; 2];
+        for run in 0..6 {
+            let dispersion = run % 2;
             let mut tank = import
                 .instantiate_cs(&format!("tank{run}"), false, false)
                 .expect("instantiate");
             tank.setup_experiment(None, 0.0, None).unwrap();
             Common::enter_initialization_mode(&mut tank).unwrap();
             tank.set_real(&starts, &values).unwrap();
-            tank.set_integer(&[model, cells], &[2, n]).unwrap();
+            tank.set_integer(&integers, &[2, n, 1 - dispersion as i32])
+                .unwrap();
             Common::exit_initialization_mode(&mut tank).unwrap();
             let (mut ss, mut sc, mut cc, mut ys, mut yc) = (0.0, 0.0, 0.0, 0.0, 0.0);
-            times.extend(per_simulated_second(steps, h, |k| {
+            times[dispersion].extend(per_simulated_second(steps, h, |k| {
                 let t = k as f64 * h;
                 tank.set_real(&[theta], &[roll[k]]).unwrap();
                 tank.do_step(t, h, true).unwrap();
@@ -94,13 +101,17 @@ fn main() {
                 }
             }));
             let det = ss * cc - sc * sc;
-            amp = ((ys * cc - yc * sc) / det).hypot((yc * ss - ys * sc) / det);
+            amp[dispersion] = ((ys * cc - yc * sc) / det).hypot((yc * ss - ys * sc) / det);
         }
-        let wall = median(times);
-        println!(
-            "{n:>6} {:>14.1} {:>14.0} {amp:>22.2}",
-            wall * 1e6,
-            1.0 / wall
-        );
+        for (k, times) in times.into_iter().enumerate() {
+            let wall = median(times);
+            println!(
+                "{n:>6} {:>10} {:>14.1} {:>14.0} {:>22.2}",
+                ["on", "off"][k],
+                wall * 1e6,
+                1.0 / wall,
+                amp[k]
+            );
+        }
     }
 }

@@ -139,6 +139,9 @@
     <ScalarVariable name="shallow.friction" valueReference="24" description="Friction coefficient c_f of the shallow-water model&apos;s wall shear c_f u; negative: the laminar boundary layer of the first mode, sqrt(nu omega_1 / 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="-1"/>
     </ScalarVariable>
+    <ScalarVariable name="shallow.dispersion" valueReference="25" description="The shallow-water model&apos;s non-hydrostatic term: 1 the Green-Naghdi dispersive correction (waves at their linear-theory speed to k h of about 1), 0 none (the hydrostatic Saint-Venant equations)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="sensor[1].x" valueReference="100" description="Sensor position on a wall, tank frame x (-1: its default place for this tank, README)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-1"/>
     </ScalarVariable>
@@ -421,7 +424,7 @@
     <ScalarVariable name="linear.damping_ratio" valueReference="362" description="Damping ratio of the linear model&apos;s first mode as used (the laminar estimate unless linear.damping is set; 0 for particles, which damp by their dynamics)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="shallow.dispersion_error" valueReference="363" description="How far the fill is from shallow water: shallow-water theory&apos;s first-mode frequency over linear theory&apos;s, less one (warned above 0.05)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="shallow.dispersion_error" valueReference="363" description="How far the fill is from the shallow-water model&apos;s range: its first-mode frequency (with shallow.dispersion as set) over linear theory&apos;s, less one (warned beyond +-0.05)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <ScalarVariable name="fluid.mass" valueReference="360" description="Fluid mass the model carries, for tank.breadth (density x filled area x breadth)" causality="output" variability="continuous" initial="calculated">
@@ -454,7 +457,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="57"/>
       <Unknown index="58"/>
       <Unknown index="59"/>
       <Unknown index="60"/>
@@ -527,9 +529,9 @@
       <Unknown index="127"/>
       <Unknown index="128"/>
       <Unknown index="129"/>
+      <Unknown index="130"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="57"/>
       <Unknown index="58"/>
       <Unknown index="59"/>
       <Unknown index="60"/>
@@ -602,6 +604,7 @@
       <Unknown index="127"/>
       <Unknown index="128"/>
       <Unknown index="129"/>
+      <Unknown index="130"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

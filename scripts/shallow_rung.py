@@ -7,6 +7,8 @@ docs/shallow-rung.csv and docs/shallow-rung.png and prints the table.
 
     .venv/bin/python scripts/shallow_rung.py                 (about an hour on 2 cores)
     .venv/bin/python scripts/shallow_rung.py --replot        (from docs/shallow-rung.csv)
+    .venv/bin/python scripts/shallow_rung.py --models shallow shallow-dispersive
+                                  (rerun those models only; the others' rows are kept)
 
 Each run goes through the sweep runner (scripts/sweep.py): a finished run is not run again.
 """
@@ -29,6 +31,7 @@ ROOT = os.path.abspath(os.path.join(HERE, ".."))
 TANK = {"tank.length": 0.8, "tank.height": 0.45, "tank.breadth": 0.3, "fluid.depth": 0.12,
         "pivot.x_from_centre": 0.0, "pivot.z": -0.35}
 MODELS = {"linear": {"solver.model": 1}, "shallow": {"solver.model": 2},
+          "shallow-dispersive": {"solver.model": 2, "shallow.dispersion": 1},
           "particles": {"solver.model": 0, "particle.spacing": 0.005, "solver.threads": 1}}
 AMPLITUDES = [2.0, 5.0]
 PERIODS = [1.3, 1.53, 2.0, 3.0]
@@ -61,16 +64,18 @@ def table(rows):
 
 def report(rows):
     t = table(rows)
-    print("amplitude period | linear [N m, deg] | shallow | particles (members) | shallow vs particles")
+    print("amplitude period | linear [N m, deg] | shallow | shallow-dispersive | particles (members) | "
+          "shallow, shallow-dispersive vs particles")
     for (amp, period), ms in sorted(t.items()):
         line = f"{amp:>4.0f} deg {period:>5.2f} s"
-        for m in ("linear", "shallow", "particles"):
+        for m in ("linear", "shallow", "shallow-dispersive", "particles"):
             if m in ms:
                 a, p, n = ms[m]
                 line += f" | {a:8.2f} {p:7.1f}" + (f" ({n})" if m == "particles" else "")
-        if "shallow" in ms and "particles" in ms:
-            (a, p, _), (b, q, _) = ms["shallow"], ms["particles"]
-            line += f" | {100 * (a / b - 1):+.1f} %, {p - q:+.1f} deg"
+        for m in ("shallow", "shallow-dispersive"):
+            if m in ms and "particles" in ms:
+                (a, p, _), (b, q, _) = ms[m], ms["particles"]
+                line += f" | {100 * (a / b - 1):+.1f} %, {p - q:+.1f} deg"
         print(line)
 
 
@@ -78,7 +83,8 @@ def figure(rows, path):
     t = table(rows)
     fig, axes = plt.subplots(2, 2, figsize=(11, 7), sharex=True)
     for col, amp in enumerate(AMPLITUDES):
-        for m, style in (("linear", "o--"), ("shallow", "o-"), ("particles", "s")):
+        for m, style in (("linear", "o--"), ("shallow", "o-"), ("shallow-dispersive", "^:"),
+                         ("particles", "s")):
             pts = sorted((p, *t[(amp, p)][m][:2]) for (a, p) in t if a == amp and m in t[(a, p)])
             if not pts:
                 continue
@@ -92,8 +98,8 @@ def figure(rows, path):
     for ax in axes.flat:
         ax.grid(alpha=0.3, which="both")
     axes[0, 0].legend()
-    fig.suptitle("The anti-roll tank (0.8 m, 0.12 m of water, pivot 0.35 m below): linear, shallow-water and "
-                 f"particle (l0 = 0.005 m, {MEMBERS} members) models", fontsize=10)
+    fig.suptitle("The anti-roll tank (0.8 m, 0.12 m of water, pivot 0.35 m below): linear, shallow-water (hydrostatic and "
+                 f"dispersive) and particle (l0 = 0.005 m, {MEMBERS} members) models", fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     print(f"wrote {path}")
@@ -112,6 +118,9 @@ def main():
             results = runner.map(run, jobs)
         rows = [{**j, **{k: r[k] for k in ("moment", "phase", "steepness")}}
                 for j, r in zip(jobs, results) if r["status"] == "ok"]
+        if os.path.exists(CSV):
+            with open(CSV) as f:
+                rows = [r for r in csv.DictReader(f) if r["model"] not in a.models] + rows
         failed = [(j, r["message"]) for j, r in zip(jobs, results) if r["status"] != "ok"]
         for j, m in failed:
             print(f"failed: {j}: {m}")

@@ -34,12 +34,14 @@ fn amplitude(times: &[f64], signal: &[f64], omega: f64, free: f64) -> f64 {
     c[0].hypot(c[1])
 }
 
-#[test]
-fn a_shallow_tank_rolled_gently_gives_the_linear_models_moment() {
-    let (l, d) = (1.0, 0.05);
+/// The worst relative difference between the shallow-water model's roll moment and the linear
+/// model's, for a 0.1 degree roll at each of `ratios` times the first mode, in a 1 m tank
+/// filled to `d`, pivot at the bottom centre.
+fn gentle_roll_worst(d: f64, dispersive: bool, ratios: &[f64]) -> f64 {
+    let l = 1.0;
     let scene = SceneConfig {
         tank_length: l,
-        tank_height: 0.3,
+        tank_height: 0.3f64.max(3.0 * d),
         tank_breadth: 0.3,
         fluid_depth: d,
         pivot: Vec2::new(0.5 * l, 0.0),
@@ -49,9 +51,14 @@ fn a_shallow_tank_rolled_gently_gives_the_linear_models_moment() {
     };
     let linear = ModalTank::new(scene.clone(), ModalSettings::default()).unwrap();
     let sigma = linear.modes()[0].sigma;
-    let free = PI / l * (scene.gravity * d).sqrt();
+    // The free sloshing the start leaves ringing, at the model's own first mode.
+    let free = if dispersive {
+        sigma
+    } else {
+        PI / l * (scene.gravity * d).sqrt()
+    };
     let mut worst = 0.0f64;
-    for ratio in [0.5, 0.7, 1.4] {
+    for &ratio in ratios {
         let omega = ratio * sigma;
         // 0.1 degrees, ramped in over five periods.
         let roll = Harmonic {
@@ -59,7 +66,11 @@ fn a_shallow_tank_rolled_gently_gives_the_linear_models_moment() {
             omega,
             ramp: 10.0 * PI / omega,
         };
-        let mut shallow = ShallowTank::new(scene.clone(), ShallowSettings::default()).unwrap();
+        let settings = ShallowSettings {
+            dispersive,
+            ..Default::default()
+        };
+        let mut shallow = ShallowTank::new(scene.clone(), settings).unwrap();
         shallow.place_rigidly(roll.kinematics(0.0)).unwrap();
         let period = 2.0 * PI / omega;
         let (h, end) = (period / 50.0, 30.0 * period);
@@ -80,12 +91,28 @@ fn a_shallow_tank_rolled_gently_gives_the_linear_models_moment() {
         let off = got / want - 1.0;
         worst = worst.max(off.abs());
         println!(
-            "{ratio} sigma_1: shallow-water moment {got:.5} N m, linear model {want:.5} ({:+.2} %)",
+            "fill / length {d}, dispersive {dispersive}, {ratio} sigma_1: shallow-water moment \
+             {got:.5} N m, linear model {want:.5} ({:+.2} %)",
             100.0 * off
         );
-        assert!(off.abs() < 0.05, "{ratio}: {got} vs {want}");
     }
-    println!("worst {:.2} %", 100.0 * worst);
+    worst
+}
+
+#[test]
+fn a_shallow_tank_rolled_gently_gives_the_linear_models_moment() {
+    let worst = gentle_roll_worst(0.05, false, &[0.5, 0.7, 1.4]);
+    assert!(worst < 0.05, "worst {:.2} %", 100.0 * worst);
+}
+
+#[test]
+fn with_the_dispersive_correction_a_deeper_fill_rolled_gently_gives_the_linear_models_moment() {
+    // The anti-roll tank's fill / length, 0.15, and the default tank's, 0.3, either side of the
+    // resonance where the moment is not near its change of sign (docs/fidelity.md).
+    let worst = gentle_roll_worst(0.05, true, &[0.5, 0.7, 1.4])
+        .max(gentle_roll_worst(0.15, true, &[0.5, 0.8, 1.2]))
+        .max(gentle_roll_worst(0.3, true, &[0.5, 0.8]));
+    assert!(worst < 0.05, "worst {:.2} %", 100.0 * worst);
 }
 
 /// The wall's depth swing (largest less smallest) over periods 30-40 of a roll of `degrees`

@@ -16,12 +16,14 @@
 //! Loads: the walls' momentum fluxes (the pressures the scheme exerts on them), the bottom's
 //! hydrostatic pressure and the friction's shear, for the tank's breadth, as step means.
 
+mod dispersion;
 pub mod flux;
 mod physics;
 mod state;
 
 use crate::tank::kinematics::{TankKinematics, TankMotion};
 use crate::tank::{SceneConfig, SceneError, Vec2};
+use dispersion::{Columns, Correction};
 use flux::{DRY, Fields, Rates, Work};
 use std::f64::consts::PI;
 use std::fmt;
@@ -37,6 +39,9 @@ pub struct ShallowSettings {
     pub friction: Option<f64>,
     /// CFL number of the sub-step.
     pub cfl: f64,
+    /// Whether the Green-Naghdi dispersive correction is on (src/shallow/dispersion.rs; twice the
+    /// cost of a sub-step); off: the hydrostatic shallow-water equations.
+    pub dispersive: bool,
 }
 
 impl Default for ShallowSettings {
@@ -45,6 +50,7 @@ impl Default for ShallowSettings {
             cells: DEFAULT_CELLS,
             friction: None,
             cfl: 0.45,
+            dispersive: false,
         }
     }
 }
@@ -60,6 +66,9 @@ pub const MAX_CELLS: usize = 100_000;
 /// which shallow-water theory cannot hold; the model holds the normal gravity at this floor
 /// through it and warns.
 pub const LIFT_FLOOR: f64 = 0.05;
+/// Cells shallower than this share of the fill take no dispersive correction (its elliptic
+/// term has no meaning at a wet-dry front).
+const SHALLOWEST_DISPERSIVE: f64 = 0.1;
 
 /// The friction coefficient of a laminar (Stokes) boundary layer at the tank's first
 /// shallow-water mode, sqrt(nu omega_1 / 2) \[m/s\]: the shear on a wall under a flow
@@ -70,12 +79,18 @@ pub fn laminar_friction(scene: &SceneConfig) -> f64 {
     (scene.viscosity * omega / 2.0).sqrt()
 }
 
-/// The first mode's frequency in shallow-water theory, k sqrt(g h), against linear dispersion,
-/// sqrt(g k tanh(k h)), less one, k = pi / L: how far the fill is from shallow water (1.6 % at
-/// fill / length 0.1, 6.3 % at 0.2).
-pub fn dispersion_error(scene: &SceneConfig) -> f64 {
+/// The first mode's frequency in the model, against linear dispersion sqrt(g k tanh(k h)),
+/// less one, k = pi / L: how far the fill is from the model's range. Hydrostatic shallow water,
+/// k sqrt(g h), rings fast: +1.6 % at fill / length 0.1, +6.3 % at 0.2; with the dispersive
+/// correction, k sqrt(g h / (1 + (k h)^2 / 3)), -0.03 % at 0.15, -0.6 % at 0.3, -5 % at 0.6.
+pub fn dispersion_error(scene: &SceneConfig, dispersive: bool) -> f64 {
     let kh = PI / scene.tank_length * scene.fluid_depth;
-    (kh / kh.tanh()).sqrt() - 1.0
+    let model = if dispersive {
+        1.0 / (1.0 + kh * kh / 3.0)
+    } else {
+        1.0
+    };
+    (model * kh / kh.tanh()).sqrt() - 1.0
 }
 
 /// A step the shallow-water model cannot take.
@@ -286,8 +301,8 @@ impl ShallowTank {
         let kin = self.kinematics;
         let mut b = Buffers::default();
         self.forcing(&kin, &self.h, &self.q, &mut b.forcing);
-        self.rates(&b.forcing, &self.h, &self.q, &mut b.work, &mut b.rates);
-        let readings = self.readings(&b.forcing, &b.rates, &self.h, &self.q);
+        self.rates(&b.forcing, &self.h, &self.q, &mut b.stage);
+        let readings = self.readings(&b.forcing, &b.stage, &self.h, &self.q);
         self.mean_force = readings.force;
         self.mean_moment = readings.moment;
         self.sensor_max = readings.sensors.clone();
@@ -326,10 +341,11 @@ impl ShallowTank {
         let (mut s0, mut s1) = (Buffers::default(), Buffers::default());
         let (mut h1, mut q1, mut h2, mut q2) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
         self.forcing(&self.kinematics, &self.h, &self.q, &mut s0.forcing);
-        self.rates(&s0.forcing, &self.h, &self.q, &mut s0.work, &mut s0.rates);
-        let mut last = self.readings(&s0.forcing, &s0.rates, &self.h, &self.q);
+        self.rates(&s0.forcing, &self.h, &self.q, &mut s0.stage);
+        let mut last = self.readings(&s0.forcing, &s0.stage, &self.h, &self.q);
         while t_end - self.time > 1e-12 * t_end.abs().max(1.0) {
             let speed = s0
+                .stage
                 .rates
                 .max_speed
                 .max((s0.forcing.g_max * self.max_depth()).sqrt());
@@ -348,13 +364,13 @@ impl ShallowTank {
             // SSP Runge-Kutta 2 (Heun): a forward step with the start's fields, a second with
             // the end's, averaged.
             let dt = t1 - self.time;
-            self.euler(&self.h, &self.q, &s0.rates, dt, (&mut h1, &mut q1));
+            self.euler(&self.h, &self.q, &s0.stage.rates, dt, (&mut h1, &mut q1));
             self.forcing(&kin1, &h1, &q1, &mut s1.forcing);
             self.note_lift(&s1.forcing);
-            self.rates(&s1.forcing, &h1, &q1, &mut s1.work, &mut s1.rates);
-            self.euler(&h1, &q1, &s1.rates, dt, (&mut h2, &mut q2));
+            self.rates(&s1.forcing, &h1, &q1, &mut s1.stage);
+            self.euler(&h1, &q1, &s1.stage.rates, dt, (&mut h2, &mut q2));
             // The loads of the two stages, as the update averages them.
-            let loads1 = self.loads(&s1.forcing, &s1.rates, &h1, &q1);
+            let loads1 = self.loads(&s1.forcing, &s1.stage, &h1, &q1);
             for (a, b) in self.h.iter_mut().zip(&h2) {
                 *a = 0.5 * (*a + b);
             }
@@ -369,8 +385,8 @@ impl ShallowTank {
             self.time = t1;
             self.kinematics = kin1;
             self.forcing(&kin1, &self.h, &self.q, &mut s0.forcing);
-            self.rates(&s0.forcing, &self.h, &self.q, &mut s0.work, &mut s0.rates);
-            last = self.readings(&s0.forcing, &s0.rates, &self.h, &self.q);
+            self.rates(&s0.forcing, &self.h, &self.q, &mut s0.stage);
+            last = self.readings(&s0.forcing, &s0.stage, &self.h, &self.q);
             for (k, p) in last.sensors.iter().enumerate() {
                 sensor_max[k] = sensor_max[k].max(*p);
                 sensor_mean[k] += p * dt;
@@ -449,7 +465,7 @@ impl ShallowTank {
     }
 
     /// The space operator at the given state and forcing, into `out`.
-    fn rates(&self, forcing: &Forcing, h: &[f64], q: &[f64], work: &mut Work, out: &mut Rates) {
+    fn rates(&self, forcing: &Forcing, h: &[f64], q: &[f64], b: &mut Stage) {
         let fields = Fields {
             h,
             q,
@@ -457,7 +473,21 @@ impl ShallowTank {
             g: &forcing.g,
             dx: self.dx,
         };
-        flux::rates(&fields, work, out);
+        flux::rates(&fields, &mut b.work, &mut b.rates);
+        b.correction.f.clear();
+        if self.settings.dispersive {
+            b.correction.compute(&Columns {
+                h,
+                q,
+                phi: &forcing.phi,
+                g: &forcing.g,
+                dx: self.dx,
+                shallowest: SHALLOWEST_DISPERSIVE * self.scene.fluid_depth,
+            });
+            for (dq, d) in b.rates.dq.iter_mut().zip(&b.correction.d) {
+                *dq += d;
+            }
+        }
     }
 
     /// The effective gravity normal to the bottom and the apparent bottom under `kin`, for the
@@ -496,25 +526,26 @@ impl ShallowTank {
         }
     }
 
-    /// Force (tank frame) and moment of the state `h`, `q` whose operator gave `rates`.
-    fn loads(&self, forcing: &Forcing, rates: &Rates, h: &[f64], q: &[f64]) -> (Vec2, f64) {
-        let r = self.readings_with(forcing, rates, h, q, false);
+    /// Force (tank frame) and moment of the state `h`, `q` whose operator gave `stage`.
+    fn loads(&self, forcing: &Forcing, stage: &Stage, h: &[f64], q: &[f64]) -> (Vec2, f64) {
+        let r = self.readings_with(forcing, stage, h, q, false);
         (r.force, r.moment)
     }
 
-    /// Loads and sensor pressures of the state `h`, `q` whose operator gave `rates`.
-    fn readings(&self, forcing: &Forcing, rates: &Rates, h: &[f64], q: &[f64]) -> Readings {
-        self.readings_with(forcing, rates, h, q, true)
+    /// Loads and sensor pressures of the state `h`, `q` whose operator gave `stage`.
+    fn readings(&self, forcing: &Forcing, stage: &Stage, h: &[f64], q: &[f64]) -> Readings {
+        self.readings_with(forcing, stage, h, q, true)
     }
 
     fn readings_with(
         &self,
         forcing: &Forcing,
-        rates: &Rates,
+        stage: &Stage,
         h: &[f64],
         q: &[f64],
         with_sensors: bool,
     ) -> Readings {
+        let rates = &stage.rates;
         let sc = &self.scene;
         let (rho, b) = (sc.density, sc.tank_breadth);
         let (xp, zp) = (sc.pivot.x, sc.pivot.y);
@@ -524,12 +555,29 @@ impl ShallowTank {
         // height as a hydrostatic pressure (centre of pressure at a third of the depth).
         let [hl, hr] = rates.wall_depth;
         let [pl, pr] = rates.wall_flux;
+        let mut fz = 0.0;
         let wall_moment = |push: f64, depth: f64| push * (depth / 3.0 - zp);
         let mut fx = rho * b * (pr - pl);
         let mut moment = rho * b * (wall_moment(pl, hl) - wall_moment(pr, hr));
+        // The dispersive correction's non-hydrostatic pressure, -F per unit density and
+        // breadth integrated over the depth, on the walls (centre of pressure at 3/8 of the
+        // depth) and on the bottom (1.5 F / h at each cell, F the mean of its faces').
+        let f = &stage.correction.f;
+        if let (Some(&fl), Some(&fr)) = (f.first(), f.last()) {
+            let nh_moment = |push: f64, depth: f64| push * (0.375 * depth - zp);
+            fx += rho * b * (fl - fr);
+            moment += rho * b * (nh_moment(fr, hr) - nh_moment(fl, hl));
+            for i in 0..n {
+                if h[i] > DRY {
+                    let x = (i as f64 + 0.5) * dx;
+                    let press = -rho * b * 0.75 * (f[i] + f[i + 1]) / h[i] * dx;
+                    fz -= press;
+                    moment -= (x - xp) * press;
+                }
+            }
+        }
         // The bottom: hydrostatic pressure rho g_n h; and the friction's shear c_f u on the tank
         // along the flow, on the bottom and on the front and back walls (at mid-depth).
-        let mut fz = 0.0;
         for i in 0..n {
             let x = (i as f64 + 0.5) * dx;
             let press = rho * b * forcing.g[i] * h[i] * dx;
@@ -624,7 +672,14 @@ fn interpolate(h: &[f64], dx: f64, x: f64, field: &[f64]) -> (f64, f64) {
 #[derive(Default)]
 struct Buffers {
     forcing: Forcing,
+    stage: Stage,
+}
+
+/// One stage's rates, the dispersive correction in them, and the operator's scratch space.
+#[derive(Default)]
+struct Stage {
     rates: Rates,
+    correction: Correction,
     work: Work,
 }
 

@@ -12,7 +12,12 @@ impl ShallowTank {
     /// Numbers that identify the scene and settings a state belongs to.
     fn fingerprint(&self) -> Vec<f64> {
         let mut v = self.scene.identity();
-        v.extend([self.h.len() as f64, self.friction, self.settings.cfl]);
+        v.extend([
+            self.h.len() as f64,
+            self.friction,
+            self.settings.cfl,
+            self.settings.dispersive as u8 as f64,
+        ]);
         v
     }
 

@@ -211,16 +211,20 @@ fn the_wet_bed_dam_break_follows_stoker() {
     converges("Stoker", hl, hr, t, &stoker);
 }
 
-#[test]
-fn the_first_mode_rings_at_its_linear_period_in_a_shallow_fill() {
-    // fill / length 0.08: shallow-water theory's own dispersion error is 1.0 %.
-    let (l, d, a) = (1.0, 0.08, 0.0005);
-    let sc = scene(l, d);
-    let cells = 200;
-    let mut tank = model(sc.clone(), cells, Some(0.0));
+/// The first mode's period, free and inviscid, from a cosine surface of amplitude d / 160 on
+/// 200 cells, against linear theory's: its relative error.
+fn first_mode_period_error(l: f64, d: f64, dispersive: bool) -> f64 {
+    let (sc, cells) = (scene(l, d), 200);
+    let settings = ShallowSettings {
+        cells,
+        friction: Some(0.0),
+        dispersive,
+        ..Default::default()
+    };
+    let mut tank = ShallowTank::new(sc.clone(), settings).unwrap();
     let dx = l / cells as f64;
     let h: Vec<f64> = (0..cells)
-        .map(|i| d + a * (PI * (i as f64 + 0.5) * dx / l).cos())
+        .map(|i| d + d / 160.0 * (PI * (i as f64 + 0.5) * dx / l).cos())
         .collect();
     tank.set_cells(&h, &vec![0.0; cells]);
     // Upward crossings of the mean level at the left end, over eight periods.
@@ -239,13 +243,31 @@ fn the_first_mode_rings_at_its_linear_period_in_a_shallow_fill() {
     }
     let period = (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
     let off = period / exact - 1.0;
+    let theory = 1.0 / (1.0 + dispersion_error(&sc, dispersive)) - 1.0;
     println!(
-        "first mode at fill / length {d}: period {period:.5} s against {exact:.5} s ({:+.2} %; \
-         shallow-water theory {:+.2} %)",
+        "first mode at fill / length {:.2}, dispersive {dispersive}: period {period:.5} s \
+         against {exact:.5} s ({:+.2} %; the model's dispersion {:+.2} %)",
+        d / l,
         100.0 * off,
-        -100.0 * dispersion_error(&sc) / (1.0 + dispersion_error(&sc))
+        100.0 * theory
     );
-    assert!(off.abs() < 0.02, "{period} vs {exact}");
+    off
+}
+
+#[test]
+fn the_first_mode_rings_at_its_linear_period_in_a_shallow_fill() {
+    // fill / length 0.08: shallow-water theory's own dispersion error is 1.0 %.
+    let off = first_mode_period_error(1.0, 0.08, false);
+    assert!(off.abs() < 0.02, "{off}");
+}
+
+#[test]
+fn with_the_dispersive_correction_the_first_mode_holds_its_period_in_deeper_fills() {
+    // fill / length 0.08 and 0.3 (hydrostatic theory: 1.0 % and 11.5 % short).
+    for d in [0.08, 0.3] {
+        let off = first_mode_period_error(1.0, d, true);
+        assert!(off.abs() < 0.02, "{d}: {off}");
+    }
 }
 
 #[test]

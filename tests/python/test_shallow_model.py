@@ -42,6 +42,7 @@ def test_shallow_model_at_rest_carries_the_weight_and_reads_hydrostatic_pressure
 @pytest.mark.parametrize("start, parameter", [
     ({**SHALLOW, "shallow.cells": 1}, "shallow.cells"),
     ({**SHALLOW, "fluid.column_length": 0.9}, "fluid.column_length"),
+    ({**SHALLOW, "shallow.dispersion": 2}, "shallow.dispersion"),
 ])
 def test_bad_shallow_parameters_are_refused(start, parameter):
     from fmpy.fmi1 import FMICallException
@@ -55,6 +56,18 @@ def test_a_deep_fill_warns_that_it_leaves_shallow_water():
         (dispersion,) = s.getReal([vr["shallow.dispersion_error"]])
         assert dispersion > 0.05
         assert any("shallow.dispersion_error" in text for _, _, text in s.messages), s.messages
+    finally:
+        s.terminate()
+        s.freeInstance()
+
+
+def test_the_dispersive_correction_holds_the_default_tanks_first_mode():
+    # Green-Naghdi dispersion at fill / length 0.3: -0.6 % against linear theory, no warning.
+    s, vr = open_tank({"solver.model": 2, "shallow.dispersion": 1})
+    try:
+        (dispersion,) = s.getReal([vr["shallow.dispersion_error"]])
+        assert -0.01 < dispersion < 0
+        assert not any("shallow.dispersion_error" in text for _, _, text in s.messages), s.messages
     finally:
         s.terminate()
         s.freeInstance()

@@ -238,8 +238,9 @@ impl CoSimModel for MpsTank {
         let steepness = physics.read(Quantity::Steepness);
         // Once per run: a flow near the limit crosses it every sloshing period.
         if linear && steepness > STEEPNESS_LIMIT && !self.beyond_linear {
-            let shallow_fill =
-                shallow::dispersion_error(&self.parameters.scene) < SHALLOW_DISPERSION_LIMIT;
+            let p = &self.parameters;
+            let shallow_fill = shallow::dispersion_error(&p.scene, p.dispersion == 1).abs()
+                < SHALLOW_DISPERSION_LIMIT;
             let rung = if shallow_fill {
                 "solver.model = 2 (shallow water) or 0 (particles)"
             } else {

@@ -21,7 +21,8 @@ pub const N_PROFILE: usize = 16;
 /// No probe lies at a negative coordinate of the tank frame, so the value cannot mean a place.
 pub const FOLLOWS_TANK: f64 = -1.0;
 
-/// The shallow-water model's dispersion error beyond which it warns (fill / length 0.18).
+/// The shallow-water model's dispersion error beyond which it warns (fill / length 0.18
+/// hydrostatic, 0.6 with the dispersive correction).
 pub const SHALLOW_DISPERSION_LIMIT: f64 = 0.05;
 
 /// Most worker threads an instance may ask for.
@@ -89,6 +90,8 @@ pub struct TankParameters {
     pub cells: i32,
     /// Friction coefficient of the shallow-water model \[m/s\]; negative: the laminar estimate.
     pub friction: f64,
+    /// The shallow-water model's dispersive correction: 1 on, 0 off.
+    pub dispersion: i32,
 }
 
 impl Default for TankParameters {
@@ -111,6 +114,7 @@ impl Default for TankParameters {
             damping: -1.0,
             cells: shallow::DEFAULT_CELLS as i32,
             friction: -1.0,
+            dispersion: 0,
         }
     }
 }
@@ -227,6 +231,7 @@ impl TankParameters {
                 let settings = ShallowSettings {
                     cells: self.cells.max(0) as usize,
                     friction: (self.friction >= 0.0).then_some(self.friction),
+                    dispersive: self.dispersion == 1,
                     ..Default::default()
                 };
                 let tank = ShallowTank::new(scene, settings).map_err(|e| e.to_string())?;
@@ -254,12 +259,12 @@ impl TankParameters {
                 impact.name(),
             )));
         }
-        let error = shallow::dispersion_error(&self.scene);
-        if self.model == TankModel::Shallow && error > SHALLOW_DISPERSION_LIMIT {
+        let error = shallow::dispersion_error(&self.scene, self.dispersion == 1);
+        if self.model == TankModel::Shallow && error.abs() > SHALLOW_DISPERSION_LIMIT {
             warnings.push(LogMessage::Warning(format!(
-                "fluid.depth / tank.length = {:.3}: the fill is deep for shallow-water theory, \
-                 whose first mode rings {:.1} % fast here (shallow.dispersion_error); \
-                 solver.model = 1 (linear) or 0 (particles) holds it",
+                "fluid.depth / tank.length = {:.3}: the fill is deep for the shallow-water \
+                 model, whose first mode rings {:+.1} % off linear theory here \
+                 (shallow.dispersion_error); solver.model = 1 (linear) or 0 (particles) holds it",
                 self.scene.fluid_depth / self.scene.tank_length,
                 100.0 * error
             )));

@@ -324,6 +324,23 @@ fn reduced_model_parameters() -> Vec<D> {
              the laminar boundary layer of the first mode, sqrt(nu omega_1 / 2)",
             parameter!(friction),
         ),
+        D::integer_parameter(
+            "shallow.dispersion",
+            25,
+            "The shallow-water model's non-hydrostatic term: 1 the Green-Naghdi dispersive \
+             correction (waves at their linear-theory speed to k h of about 1), 0 none (the \
+             hydrostatic Saint-Venant equations)",
+            (
+                |m, _| m.parameters.dispersion,
+                |m, _, v| {
+                    if !(0..=1).contains(&v) {
+                        return Err(format!("shallow.dispersion must be 0 or 1, got {v}"));
+                    }
+                    m.parameters.dispersion = v;
+                    Ok(())
+                },
+            ),
+        ),
     ]
 }
 
@@ -561,9 +578,10 @@ fn outputs() -> Vec<D> {
             "shallow.dispersion_error",
             363,
             "1",
-            "How far the fill is from shallow water: shallow-water theory's first-mode frequency \
-             over linear theory's, less one (warned above 0.05)",
-            |m, _| shallow::dispersion_error(&m.parameters.scene),
+            "How far the fill is from the shallow-water model's range: its first-mode frequency \
+             (with shallow.dispersion as set) over linear theory's, less one (warned beyond \
+             +-0.05)",
+            |m, _| shallow::dispersion_error(&m.parameters.scene, m.parameters.dispersion == 1),
         ),
         D::output(
             "fluid.mass",
