@@ -47,14 +47,15 @@ fn run(info: &ModelInfo, (_, integers, reals): &Configuration) -> Result<(u64, S
     fmu.initialize(0.0)?;
     let motion = ["motion.x", "motion.z", "motion.theta"].map(|n| vr(info, n));
     // In the order of (type, value reference), which does not depend on the table's layout; the
-    // outputs added since c5b50d2 (profile, frozen liquid, damping, dispersion, internals' loads)
-    // are left out, so that the same physics prints the same lines there and here.
+    // outputs added since c5b50d2 (profile, frozen liquid, damping, dispersion, internals' loads,
+    // energy budget) are left out, so that the same physics prints the same lines there and here.
     let added = [
         "profile[",
         "frozen.",
         "linear.damping_ratio",
         "shallow.dispersion_error",
         "internal[",
+        "energy.",
     ];
     let mut outputs: Vec<_> = info
         .variables

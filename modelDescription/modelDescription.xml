@@ -35,6 +35,9 @@
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
     <Unit name="1">
       <BaseUnit/>
     </Unit>
@@ -454,6 +457,30 @@
     <ScalarVariable name="solver.healthy" valueReference="410" description="False once a step failed" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
+    <ScalarVariable name="energy.kinetic" valueReference="430" description="Kinetic energy of the fluid at the end of the step, inertial frame, for tank.breadth (particle model)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.potential" valueReference="431" description="Potential energy of the fluid above the inertial z = 0 at the end of the step (particle model)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.work[1]" valueReference="432" description="Energy change over the step by ingredient k (1 viscosity, 2 pressure with gravity&apos;s prediction, 3 collision guard, 4 shifting, 5 pair collision, 6 wall guard); they sum to the change (particles)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.work[2]" valueReference="433" description="Energy change over the step by ingredient k (1 viscosity, 2 pressure with gravity&apos;s prediction, 3 collision guard, 4 shifting, 5 pair collision, 6 wall guard); they sum to the change (particles)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.work[3]" valueReference="434" description="Energy change over the step by ingredient k (1 viscosity, 2 pressure with gravity&apos;s prediction, 3 collision guard, 4 shifting, 5 pair collision, 6 wall guard); they sum to the change (particles)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.work[4]" valueReference="435" description="Energy change over the step by ingredient k (1 viscosity, 2 pressure with gravity&apos;s prediction, 3 collision guard, 4 shifting, 5 pair collision, 6 wall guard); they sum to the change (particles)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.work[5]" valueReference="436" description="Energy change over the step by ingredient k (1 viscosity, 2 pressure with gravity&apos;s prediction, 3 collision guard, 4 shifting, 5 pair collision, 6 wall guard); they sum to the change (particles)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.work[6]" valueReference="437" description="Energy change over the step by ingredient k (1 viscosity, 2 pressure with gravity&apos;s prediction, 3 collision guard, 4 shifting, 5 pair collision, 6 wall guard); they sum to the change (particles)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -530,6 +557,14 @@
       <Unknown index="128"/>
       <Unknown index="129"/>
       <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="58"/>
@@ -605,6 +640,14 @@
       <Unknown index="128"/>
       <Unknown index="129"/>
       <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

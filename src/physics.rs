@@ -44,6 +44,21 @@ pub enum Quantity {
     WallContacts,
     MaxCourant,
     MinPairDistance,
+    /// The particle model's energy budget (0 for the other models).
+    Energy(EnergyTerm),
+}
+
+/// The fluid's mechanical energy (inertial frame, for the tank's breadth) and what each
+/// ingredient of the particle model did to it over the advance \[J\].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EnergyTerm {
+    /// Kinetic energy at the end of the advance.
+    Kinetic,
+    /// Potential energy above the inertial z = 0 at the end of the advance.
+    Potential,
+    /// What ingredient k did to it over the advance, in the particle model's order (viscosity,
+    /// pressure, collision guard, shifting, pair collision, wall guard).
+    Work(usize),
 }
 
 /// A tank model behind the FMU.

@@ -49,7 +49,8 @@ impl TankPhysics for ModalTank {
             | Quantity::WallContacts
             | Quantity::MaxCourant
             | Quantity::MinPairDistance
-            | Quantity::InternalLoad(..) => 0.0,
+            | Quantity::InternalLoad(..)
+            | Quantity::Energy(_) => 0.0,
         }
     }
 

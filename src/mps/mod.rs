@@ -1,6 +1,7 @@
 //! The MPS physics core: the tank's description (`crate::tank`) and a spacing -> particles ->
 //! steps -> measurements. No FMI in here.
 
+pub mod energy;
 pub mod error;
 pub mod kernel;
 pub mod measure;

@@ -1,11 +1,12 @@
 //! The particle model behind [`TankPhysics`]: the solver plus the measurements of its current
 //! state, taken once per advance (a gauge scans every particle), so each read is a lookup.
 
+use super::energy;
 use super::measure::Measurements;
 use super::solver::Solver;
 use crate::mps::SceneConfig;
 use crate::mps::kinematics::{TankKinematics, TankMotion};
-use crate::physics::{PhysicsError, Quantity, TankPhysics, run_up_steepness};
+use crate::physics::{EnergyTerm, PhysicsError, Quantity, TankPhysics, run_up_steepness};
 use crate::tank::CarriedFluid;
 
 /// A particle solver with the measurements of its state.
@@ -93,6 +94,7 @@ impl TankPhysics for ParticleTank {
             Quantity::WallContacts => r.wall_contacts as f64,
             Quantity::MaxCourant => r.max_courant,
             Quantity::MinPairDistance => r.min_pair_distance,
+            Quantity::Energy(term) => self.energy(term),
         }
     }
 
@@ -117,5 +119,19 @@ impl TankPhysics for ParticleTank {
         self.solver.restore_bytes(bytes)?;
         self.remeasure();
         Ok(())
+    }
+}
+
+impl ParticleTank {
+    /// The fluid's energy at the end of the last advance, or what an ingredient did to it.
+    fn energy(&self, term: EnergyTerm) -> f64 {
+        let (s, e) = (&self.solver, &self.solver.last_report().energy);
+        let p = s.particles();
+        let (n_f, mass, g) = (p.n_fluid, s.particle_mass(), s.scene().gravity);
+        match term {
+            EnergyTerm::Kinetic => energy::kinetic(mass, &p.velocity[..n_f]),
+            EnergyTerm::Potential => energy::potential(mass, g, &p.position[..n_f]),
+            EnergyTerm::Work(k) => e.terms().get(k).copied().unwrap_or(0.0),
+        }
     }
 }

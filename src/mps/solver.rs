@@ -6,6 +6,7 @@
 //! Every 20 sub-steps the fluid particles are re-stored in cell order (memory locality); a
 //! particle keeps its `id`. All parallel loops run in the solver's own thread pool.
 
+use super::energy::EnergyBudget;
 use super::error::SolverError;
 use super::kernel::LatticeConstants;
 use super::kinematics::{TankKinematics, TankMotion};
@@ -91,6 +92,8 @@ pub struct AdvanceReport {
     pub internal_loads: Vec<[f64; 3]>,
     /// Wall-clock seconds spent in each phase of the sub-steps.
     pub profile: StepProfile,
+    /// What each phase of the sub-steps did to the fluid's mechanical energy, summed \[J\].
+    pub energy: EnergyBudget,
 }
 
 /// Wall-clock seconds per phase of a sub-step, summed over sub-steps: where the time goes.
@@ -480,6 +483,7 @@ impl Solver {
             report.force += kin.rotate_to_tank(result.force) * dt;
             report.moment += result.moment * dt;
             report.profile.add(&result.profile);
+            report.energy.add(&result.energy);
             let p = self.sensor_pressures();
             for (k, pk) in p.iter().enumerate() {
                 report.sensor_max[k] = report.sensor_max[k].max(*pk);

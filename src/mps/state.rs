@@ -3,6 +3,7 @@
 //! little-endian. The scene is checked against the receiving solver's scene on restore.
 
 use super::Vec2;
+use super::energy::EnergyBudget;
 use super::kinematics::{TankKinematics, TankPose};
 use super::pressure::reuse::{FrozenMultigrid, Source};
 use super::solver::{AdvanceReport, Solver};
@@ -13,7 +14,8 @@ const MAGIC: &[u8; 8] = b"MPSTANK1";
 /// 2: the kept multigrid hierarchy's source matrix and counters follow the report.
 /// 3: particle ids follow the pressures (fluid particles are re-sorted by cell).
 /// 4: the report counts the wall guard's contacts.
-const VERSION: u32 = 6;
+/// 7: the report's energy budget follows the internals' loads.
+const VERSION: u32 = 7;
 
 fn write_vecs(w: &mut Writer, v: &[Vec2]) {
     w.u64(v.len() as u64);
@@ -162,6 +164,7 @@ impl Solver {
         w.f64s(&l.sensor_max);
         w.f64s(&l.sensor_mean);
         w.f64s(&l.internal_loads.concat());
+        w.f64s(&l.energy.terms());
         write_multigrid(&mut w, self.ppe_multigrid.as_ref());
         w.into_bytes()
     }
@@ -223,6 +226,8 @@ impl Solver {
             .chunks(3)
             .map(|c| [c[0], c[1], c[2]])
             .collect();
+        let terms = r.f64s(6, "energy budget")?;
+        last.energy = EnergyBudget::from_terms(std::array::from_fn(|k| terms[k]));
         let multigrid = read_multigrid(&mut r, self.density_number.len())?;
         r.finish()?;
         self.time = time;

@@ -13,6 +13,7 @@
 //!
 //! A sub-step reads the solver's state and returns a `SubstepResult`; the caller commits it.
 
+use super::energy::{self, EnergyBudget};
 use super::error::SolverError;
 use super::kinematics::{TankKinematics, TankMotion};
 use super::measure::escaped;
@@ -48,6 +49,8 @@ pub(super) struct SubstepResult {
     pub moment: f64,
     pub ppe_multigrid: Option<FrozenMultigrid>,
     pub profile: StepProfile,
+    /// What each phase did to the fluid's mechanical energy.
+    pub energy: EnergyBudget,
 }
 
 pub(super) enum SubstepFailure {
@@ -75,6 +78,8 @@ impl PhaseClock {
 struct Predicted {
     position: Vec<Vec2>,
     velocity: Vec<Vec2>,
+    /// The viscous term's change of the fluid's kinetic energy in the prediction \[J\].
+    viscous_energy: f64,
 }
 
 /// The solved pressure and what the solve reports.
@@ -109,8 +114,29 @@ impl Solver {
         let list = neighbours::build(&self.particles.position, n_a, self.search_radius());
         clock.lap(&mut profile.search);
 
+        let n_f = self.particles.n_fluid;
+        let (mass, g) = (self.particle_mass(), self.scene.gravity);
+        let fluid_energy =
+            |s: &Predicted| energy::mechanical(mass, g, &s.position[..n_f], &s.velocity[..n_f]);
+        let mut budget = EnergyBudget::default();
+        let start_energy = {
+            let p = &self.particles;
+            energy::mechanical(mass, g, &p.position[..n_f], &p.velocity[..n_f])
+        };
         let mut state = self.predict(&list, dt, &kin_next);
+        let mut last_energy = fluid_energy(&state);
+        budget.viscosity = state.viscous_energy;
+        // Gravity's part of the prediction; the pressure correction's is added to it below.
+        budget.pressure = last_energy - start_energy - state.viscous_energy;
+        // Each phase's change of the fluid's energy, from the last phase's.
+        let mut phase = |s: &Predicted| {
+            let e = fluid_energy(s);
+            let change = e - last_energy;
+            last_energy = e;
+            change
+        };
         let min_pair = self.collision_guard(&list, &mut state, dt);
+        budget.collision_guard = phase(&state);
         clock.lap(&mut profile.predict);
 
         let pairs = Pairs::build(&state.position, &list, self.lattice.re);
@@ -142,15 +168,23 @@ impl Solver {
         clock.lap(&mut profile.solve);
 
         let shift = self.shifts(&ops, &list, &surface, &state, dt, &kin_next);
-        self.correct(&ops, &solved.pressure, &shift, &mut state, dt);
+        self.correct(&ops, &solved.pressure, &mut state, dt);
+        budget.pressure += phase(&state);
+        for (x, s) in state.position.iter_mut().zip(&shift) {
+            *x += s;
+        }
+        budget.shifting = phase(&state);
         if let Some(options) = self.settings.scheme.pair_collision {
             self.pair_collision(options, &list, &mut state, dt);
         }
+        budget.pair_collision = phase(&state);
         if !shift.is_empty() {
             self.carry_velocity_with_shift(&ops, &shift, &mut state);
         }
+        budget.shifting += phase(&state);
 
         let health = self.guard_and_check(&mut state, &solved.pressure, dt, &kin_next)?;
+        budget.wall_guard = phase(&state);
         let (force, moment) = self.loads_on_tank(&state, dt, &kin_next);
         clock.lap(&mut profile.correction);
         Ok(SubstepResult {
@@ -169,6 +203,7 @@ impl Solver {
             moment,
             ppe_multigrid: solved.multigrid,
             profile,
+            energy: budget,
         })
     }
 
@@ -187,7 +222,8 @@ impl Solver {
         let (n_f, n, pivot) = (p.n_fluid, p.len(), self.scene.pivot);
         let gravity = Vec2::new(0.0, -self.scene.gravity);
         let nu = self.scene.viscosity;
-        let velocity: Vec<Vec2> = (0..n)
+        let mass = self.particle_mass();
+        let (velocity, viscous): (Vec<Vec2>, Vec<f64>) = (0..n)
             .into_par_iter()
             .map(|i| {
                 if i < n_f {
@@ -202,12 +238,14 @@ impl Solver {
                     } else {
                         Vec2::zeros()
                     };
-                    p.velocity[i] + (visc + gravity) * dt
+                    let u = p.velocity[i];
+                    let viscous = (u + visc * dt).norm_squared() - u.norm_squared();
+                    (u + (visc + gravity) * dt, viscous)
                 } else {
-                    kin_next.velocity_of(p.home(i), pivot)
+                    (kin_next.velocity_of(p.home(i), pivot), 0.0)
                 }
             })
-            .collect();
+            .unzip();
         let position: Vec<Vec2> = (0..n)
             .into_par_iter()
             .map(|i| {
@@ -218,7 +256,11 @@ impl Solver {
                 }
             })
             .collect();
-        Predicted { position, velocity }
+        Predicted {
+            position,
+            velocity,
+            viscous_energy: 0.5 * mass * viscous.iter().sum::<f64>(),
+        }
     }
 
     /// The collision guard on the predicted state (Koshizuka, Shibata & Murotani 2018): pairs
@@ -418,18 +460,11 @@ impl Solver {
             .collect()
     }
 
-    /// The pressure-gradient correction of the fluid's velocity and position, with the shift.
+    /// The pressure-gradient correction of the fluid's velocity and position.
     /// With `density_follows_compression` a particle compressed by e = alpha p is denser by
     /// (1 + e) and the kernel-sum gradient reads (1 + kappa e) times the true one: both divided
     /// out.
-    fn correct(
-        &self,
-        ops: &Operators,
-        pressure: &[f64],
-        shift: &[Vec2],
-        state: &mut Predicted,
-        dt: f64,
-    ) {
+    fn correct(&self, ops: &Operators, pressure: &[f64], state: &mut Predicted, dt: f64) {
         let n_f = self.particles.n_fluid;
         let compressed = self.settings.scheme.density_follows_compression;
         let (alpha, response) = (self.compressibility(), self.lattice.compression_response);
@@ -449,9 +484,6 @@ impl Solver {
         for (i, c) in correction.iter().enumerate() {
             state.velocity[i] += c;
             state.position[i] += c * dt;
-            if let Some(s) = shift.get(i) {
-                state.position[i] += s;
-            }
         }
     }
 

@@ -54,7 +54,8 @@ impl TankPhysics for ShallowTank {
             | Quantity::WallContacts
             | Quantity::MaxCourant
             | Quantity::MinPairDistance
-            | Quantity::InternalLoad(..) => 0.0,
+            | Quantity::InternalLoad(..)
+            | Quantity::Energy(_) => 0.0,
         }
     }
 

@@ -48,6 +48,7 @@ pub fn model_info() -> ModelInfo {
             unit("Pa", 1, -1, -2, 0),
             unit("N", 1, 1, -2, 0),
             unit("N.m", 1, 2, -2, 0),
+            unit("J", 1, 2, -2, 0),
             unit("1", 0, 0, 0, 0),
         ],
         enumerations: vec![

@@ -10,7 +10,7 @@ use crate::fmi2::table::Declared;
 type D = Declared<MpsTank>;
 use crate::modal;
 use crate::mps::PressureScheme;
-use crate::physics::Quantity;
+use crate::physics::{EnergyTerm, Quantity};
 use crate::shallow;
 use crate::tank::geometry::internals_text;
 use crate::tank::{Internal, SectionShape};
@@ -53,6 +53,7 @@ pub fn declarations() -> Vec<D> {
     v.extend(inputs());
     v.extend(outputs());
     v.extend(diagnostics());
+    v.extend(energy_budget());
     v
 }
 
@@ -646,5 +647,39 @@ fn diagnostics() -> Vec<D> {
         D::boolean_output("solver.healthy", 410, "False once a step failed", |m, _| {
             m.healthy
         }),
+    ]
+}
+
+/// The particle model's energy budget (0 for the other models): the fluid's mechanical energy
+/// and what each ingredient of a sub-step did to it over the step (src/mps/energy.rs).
+fn energy_budget() -> Vec<D> {
+    use EnergyTerm as E;
+    vec![
+        D::output(
+            "energy.kinetic",
+            430,
+            "J",
+            "Kinetic energy of the fluid at the end of the step, inertial frame, for \
+             tank.breadth (particle model)",
+            measured!(Quantity::Energy(E::Kinetic)),
+        ),
+        D::output(
+            "energy.potential",
+            431,
+            "J",
+            "Potential energy of the fluid above the inertial z = 0 at the end of the step \
+             (particle model)",
+            measured!(Quantity::Energy(E::Potential)),
+        ),
+        D::output(
+            "energy.work[k]",
+            432,
+            "J",
+            "Energy change over the step by ingredient k (1 viscosity, 2 pressure with gravity's \
+             prediction, 3 collision guard, 4 shifting, 5 pair collision, 6 wall guard); they sum \
+             to the change (particles)",
+            |m, k| m.read(Quantity::Energy(E::Work(k))),
+        )
+        .indexed(6, 1),
     ]
 }
