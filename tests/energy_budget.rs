@@ -6,8 +6,9 @@
 mod common;
 
 use mps_tank::mps::energy::{self, EnergyBudget};
-use mps_tank::mps::kinematics::{AtRest, TankKinematics, TankPose};
+use mps_tank::mps::kinematics::{AtRest, TankKinematics};
 use mps_tank::mps::{PressureScheme, Solver, TankMotion};
+use mps_tank::study::validation::ResonantBurst;
 use std::f64::consts::PI;
 
 fn fluid_energy(s: &Solver) -> f64 {
@@ -37,27 +38,6 @@ fn step(s: &mut Solver, motion: &dyn TankMotion, step: f64, tolerance: f64) -> E
     budget
 }
 
-/// One period `period` of sway x = a sin(w t) sin^2(w t / 2) from `start`, then at rest: C2, and
-/// back where it began.
-fn burst(a: f64, period: f64, start: f64) -> impl Fn(f64) -> TankKinematics {
-    move |t: f64| {
-        let w = 2.0 * PI / period;
-        let s = t - start;
-        if s <= 0.0 || s >= period {
-            return TankKinematics::AT_REST;
-        }
-        // x = a (sin(w s) - sin(2 w s) / 2) / 2, from sin^2(w s / 2) = (1 - cos(w s)) / 2.
-        let x = 0.5 * a * ((w * s).sin() - 0.5 * (2.0 * w * s).sin());
-        let v = 0.5 * a * w * ((w * s).cos() - (2.0 * w * s).cos());
-        let acc = 0.5 * a * w * w * (-(w * s).sin() + 2.0 * (2.0 * w * s).sin());
-        TankKinematics {
-            pose: TankPose::new(x, 0.0, 0.0),
-            velocity: TankPose::new(v, 0.0, 0.0),
-            acceleration: TankPose::new(acc, 0.0, 0.0),
-        }
-    }
-}
-
 #[test]
 fn the_budget_closes_and_viscosity_dissipates_the_sloshing() {
     let (depth, l0, dt) = (0.3, 0.02, 0.01);
@@ -66,7 +46,19 @@ fn the_budget_closes_and_viscosity_dissipates_the_sloshing() {
     let period = 2.0 * PI / omega;
     let (settle, held) = (0.5, 0.5 + period + 0.5);
     let end = held + 2.0;
-    let sway = burst(0.02, period, settle);
+    // One resonant period of sway, 20 mm, from `settle`.
+    let burst = ResonantBurst {
+        amplitude: 0.02,
+        omega,
+        duration: period,
+    };
+    let sway = |t: f64| {
+        if t <= settle {
+            TankKinematics::AT_REST
+        } else {
+            burst.kinematics(t - settle)
+        }
+    };
     for scheme in PressureScheme::ALL {
         let scene = common::calm_tank(depth, &[]);
         let (mut swayed, mut calm) = (

@@ -22,24 +22,12 @@
 //! Bonneton, Marche, Chazel & Lannes 2012, Coastal Eng. 67). Nearly dry cells and their
 //! neighbours take none.
 
-use super::flux::DRY;
+use super::flux::{DRY, Fields};
 
 /// The surface slopes |zeta_x| over which the correction fades out at a bore's front: whole
 /// below the first (about the 8 degrees at which Tissier et al. end breaking), none above the
 /// second.
 pub const BREAKING_SLOPE: [f64; 2] = [0.15, 0.3];
-
-/// The fields the correction needs at one instant: depth, velocity, surface over the apparent
-/// bottom, the normal gravity, per cell.
-pub struct Columns<'a> {
-    pub h: &'a [f64],
-    pub q: &'a [f64],
-    pub phi: &'a [f64],
-    pub g: &'a [f64],
-    pub dx: f64,
-    /// Depth below which a cell takes no dispersion \[m\].
-    pub shallowest: f64,
-}
 
 /// The correction D to each cell's rate of h u [m^2/s^2], and F at the faces (the
 /// non-hydrostatic depth-integrated pressure is -F, per unit density) [m^3/s^2].
@@ -63,8 +51,9 @@ pub struct Correction {
 }
 
 impl Correction {
-    /// Computes the correction of `c` into `self`.
-    pub fn compute(&mut self, c: &Columns) {
+    /// Computes the correction of the fields `c` into `self`; cells no deeper than
+    /// `shallowest` \[m\] and their neighbours take none.
+    pub fn compute(&mut self, c: &Fields, shallowest: f64) {
         let n = c.h.len();
         let dx = c.dx;
         self.u.clear();
@@ -81,7 +70,7 @@ impl Correction {
         self.w
             .extend(self.slope.iter().zip(c.g).map(|(s, g)| g * s));
         // A cell takes dispersion where it and its neighbours are wet.
-        let wet = |i: usize| c.h[i] > c.shallowest;
+        let wet = |i: usize| c.h[i] > shallowest;
         self.active.clear();
         self.active
             .extend((0..n).map(|i| wet(i.saturating_sub(1)) && wet(i) && wet((i + 1).min(n - 1))));

@@ -23,7 +23,7 @@ mod state;
 
 use crate::tank::kinematics::{TankKinematics, TankMotion};
 use crate::tank::{SceneConfig, SceneError, Vec2};
-use dispersion::{Columns, Correction};
+use dispersion::Correction;
 use flux::{DRY, Fields, Rates, Work};
 use std::f64::consts::PI;
 use std::fmt;
@@ -476,14 +476,8 @@ impl ShallowTank {
         flux::rates(&fields, &mut b.work, &mut b.rates);
         b.correction.f.clear();
         if self.settings.dispersive {
-            b.correction.compute(&Columns {
-                h,
-                q,
-                phi: &forcing.phi,
-                g: &forcing.g,
-                dx: self.dx,
-                shallowest: SHALLOWEST_DISPERSIVE * self.scene.fluid_depth,
-            });
+            let shallowest = SHALLOWEST_DISPERSIVE * self.scene.fluid_depth;
+            b.correction.compute(&fields, shallowest);
             for (dq, d) in b.rates.dq.iter_mut().zip(&b.correction.d) {
                 *dq += d;
             }
