@@ -469,7 +469,8 @@ impl Solver {
         let compressed = self.settings.scheme.density_follows_compression;
         let (alpha, response) = (self.compressibility(), self.lattice.compression_response);
         let density = self.scene.density;
-        let correction: Vec<Vec2> = (0..n_f)
+        let form = self.settings.scheme.pressure_gradient;
+        let correction: Vec<(Vec2, Vec2)> = (0..n_f)
             .into_par_iter()
             .map(|i| {
                 let scale = if compressed {
@@ -478,12 +479,20 @@ impl Solver {
                 } else {
                     1.0
                 };
-                ops.pressure_gradient(i, pressure) * (-dt * scale / density)
+                let dv = ops.pressure_gradient(i, pressure, form) * (-dt * scale / density);
+                let dx = match form {
+                    scheme::PressureGradient::Split => {
+                        let min = scheme::PressureGradient::MinimumPressure;
+                        ops.pressure_gradient(i, pressure, min) * (-dt * dt * scale / density)
+                    }
+                    _ => dv * dt,
+                };
+                (dv, dx)
             })
             .collect();
-        for (i, c) in correction.iter().enumerate() {
-            state.velocity[i] += c;
-            state.position[i] += c * dt;
+        for (i, (dv, dx)) in correction.iter().enumerate() {
+            state.velocity[i] += dv;
+            state.position[i] += dx;
         }
     }
 

@@ -2,10 +2,10 @@
 //! and published experiments, for any scheme variant and spacing, each timed.
 
 use super::martin_moyce;
-use super::signal::{fit_damped_period, mean};
+use super::signal::{self, fit_damped_period, mean};
 use super::spheric10;
 use crate::mps::kinematics::{AtRest, Harmonic};
-use crate::mps::scheme::{NO_PAIR_COLLISION, PressureScheme, SchemeChoice};
+use crate::mps::scheme::{NO_PAIR_COLLISION, PressureGradient, PressureScheme, SchemeChoice};
 use crate::mps::{SceneConfig, Solver, SolverSettings, TankKinematics, TankMotion, TankPose, Vec2};
 use std::f64::consts::PI;
 use std::time::Instant;
@@ -22,7 +22,7 @@ pub struct Variant {
 
 /// The modifiers a variant's name may carry, each with what it sets (the FMU parameter of the
 /// same name).
-pub const MODIFIERS: [(&str, &str); 6] = [
+pub const MODIFIERS: [(&str, &str); 9] = [
     ("radius-R", "solver.kernel_radius = R spacings"),
     (
         "pair-collision",
@@ -32,6 +32,18 @@ pub const MODIFIERS: [(&str, &str); 6] = [
     ("no-pair-collision", "solver.pair_collision = -1 (none)"),
     ("sound-speed-C", "solver.sound_speed = C m/s"),
     ("feedback-time-T", "solver.density_feedback_time = T s"),
+    (
+        "gradient-difference",
+        "pressure gradient p_j - p_i (no FMU parameter)",
+    ),
+    (
+        "gradient-half-minimum",
+        "pressure gradient p_j - (p_i + p_min) / 2",
+    ),
+    (
+        "gradient-split",
+        "velocity by p_j - p_i, position by p_j - p_min",
+    ),
 ];
 
 /// The Courant-number modifier `courant-C` (`solver.courant`), listed with [`MODIFIERS`].
@@ -73,6 +85,12 @@ impl Variant {
                 c.sound_speed = v;
             } else if let Some(t) = number("feedback-time-") {
                 c.density_feedback_time = t;
+            } else if part == "gradient-difference" {
+                c.pressure_gradient = Some(PressureGradient::Difference);
+            } else if part == "gradient-half-minimum" {
+                c.pressure_gradient = Some(PressureGradient::HalfMinimum);
+            } else if part == "gradient-split" {
+                c.pressure_gradient = Some(PressureGradient::Split);
             } else if let Some(v) = number("courant-") {
                 variant.courant = v;
             } else {
@@ -118,6 +136,10 @@ pub enum Case {
     /// ([`spheric10`]): RMS over the first four impacts of the ensemble-mean `p_max` peak's
     /// error relative to the experiment's mean.
     ImpactPeak,
+    /// First sloshing mode of the FMU's default tank (1 m, 0.3 m deep) after resonant bursts
+    /// ([`sloshing_damping`]): the ensemble-mean free-decay damping ratio over the laminar
+    /// boundary-layer estimate for that tank's 0.1 m breadth, minus one (the excess damping).
+    SloshingDamping,
 }
 
 /// Members of the chart's impact-peak ensemble: two, the fewest that give a spread, to keep
@@ -125,12 +147,13 @@ pub enum Case {
 pub const IMPACT_MEMBERS: usize = 2;
 
 impl Case {
-    pub const ALL: [Case; 5] = [
+    pub const ALL: [Case; 6] = [
         Case::Hydrostatic,
         Case::SloshingPeriod,
         Case::DamBreakFront,
         Case::PressureNoise,
         Case::ImpactPeak,
+        Case::SloshingDamping,
     ];
 
     pub fn name(self) -> &'static str {
@@ -140,6 +163,7 @@ impl Case {
             Case::DamBreakFront => "dam-break-front",
             Case::PressureNoise => "pressure-noise",
             Case::ImpactPeak => "impact-peak",
+            Case::SloshingDamping => "sloshing-damping",
         }
     }
 
@@ -195,6 +219,7 @@ pub fn run(case: Case, variant: &Variant, l0: f64) -> Result<CaseResult, String>
         Case::DamBreakFront => dam_break_front(variant, l0),
         Case::PressureNoise => pressure_noise(variant, l0),
         Case::ImpactPeak => impact_peak(variant, l0),
+        Case::SloshingDamping => sloshing_damping_case(variant, l0),
     }
 }
 
@@ -350,6 +375,8 @@ pub struct SloshingPeriods {
     pub exact: f64,
     /// Fitted period of each run \[s\].
     pub periods: Vec<f64>,
+    /// Fitted damping ratio of each run ([`signal::fit_damped`](super::signal::fit_damped)).
+    pub damping_ratios: Vec<f64>,
     pub simulated_s: f64,
     pub wall_s: f64,
     pub substeps: u64,
@@ -404,6 +431,7 @@ pub fn sloshing_periods_near(
     let mut out = SloshingPeriods {
         exact,
         periods: Vec::new(),
+        damping_ratios: Vec::new(),
         simulated_s: 0.0,
         wall_s: 0.0,
         substeps: 0,
@@ -427,12 +455,90 @@ pub fn sloshing_periods_near(
             }
         })?;
         out.periods.push(fit_damped_period(&ts, &x_cm, exact));
+        out.damping_ratios
+            .push(signal::fit_damped(&ts, &x_cm, exact).damping_ratio());
         out.simulated_s += end;
         out.wall_s += wall;
         out.substeps += solver.substeps_total();
         out.fluid_particles = solver.particles().n_fluid;
     }
     Ok(out)
+}
+
+/// Sway amplitudes of the damping ensemble's resonant bursts in the 1 m tank \[m\]: waves of
+/// about two spacings at l0 = 0.02 m (a sub-particle wave's fitted decay is noise).
+pub const DAMPING_BURST_AMPLITUDES: [f64; 2] = [0.018, 0.022];
+
+/// The breadth of the FMU's default tank \[m\], whose side walls the laminar reference counts.
+pub const DAMPING_REFERENCE_BREADTH: f64 = 0.1;
+
+/// The first sloshing mode's damping in the FMU's default tank (1 m, 0.3 m deep, water):
+/// the free decays of [`sloshing_periods_near`] after the bursts of
+/// [`DAMPING_BURST_AMPLITUDES`], beside the laminar boundary-layer damping of that mode
+/// (Keulegan 1959; [`boundary_layer_damping`](crate::modal::potential::boundary_layer_damping))
+/// with side walls [`DAMPING_REFERENCE_BREADTH`] apart and without them (the 2D model's own
+/// walls: bottom and ends).
+pub struct SloshingDamping {
+    pub runs: SloshingPeriods,
+    /// Laminar estimate with the default tank's side walls.
+    pub laminar: f64,
+    /// Laminar estimate of the bottom and end walls alone.
+    pub laminar_2d: f64,
+}
+
+impl SloshingDamping {
+    pub fn mean(&self) -> f64 {
+        signal::mean(&self.runs.damping_ratios)
+    }
+}
+
+/// See [`SloshingDamping`].
+pub fn sloshing_damping(settings: SolverSettings) -> Result<SloshingDamping, String> {
+    let scene = tank(1.0, 0.3);
+    let basin = crate::modal::potential::Basin {
+        length: scene.tank_length,
+        depth: scene.fluid_depth,
+        pivot_x: scene.pivot.x,
+        pivot_z: scene.pivot.y,
+    };
+    let mode = basin.modes(1, scene.gravity)[0];
+    let laminar = |breadth: f64| {
+        crate::modal::potential::boundary_layer_damping(&mode, &basin, breadth, scene.viscosity)
+    };
+    let (laminar, laminar_2d) = (laminar(DAMPING_REFERENCE_BREADTH), laminar(1e12));
+    let exact = 2.0 * PI / mode.sigma;
+    let runs = sloshing_periods_near(scene, settings, exact, &DAMPING_BURST_AMPLITUDES)?;
+    Ok(SloshingDamping {
+        runs,
+        laminar,
+        laminar_2d,
+    })
+}
+
+fn sloshing_damping_case(variant: &Variant, l0: f64) -> Result<CaseResult, String> {
+    let d = sloshing_damping(variant.settings(&tank(1.0, 0.3), l0))?;
+    let zetas: Vec<String> = d
+        .runs
+        .damping_ratios
+        .iter()
+        .map(|z| format!("{z:.4}"))
+        .collect();
+    Ok(CaseResult {
+        error: d.mean() / d.laminar - 1.0,
+        simulated_s: d.runs.simulated_s,
+        wall_s: d.runs.wall_s,
+        substeps: d.runs.substeps,
+        fluid_particles: d.runs.fluid_particles,
+        detail: format!(
+            "damping ratio {:.4} (runs {}), laminar {:.4} with side walls {} m apart, {:.5} \
+             without",
+            d.mean(),
+            zetas.join(", "),
+            d.laminar,
+            DAMPING_REFERENCE_BREADTH,
+            d.laminar_2d
+        ),
+    })
 }
 
 fn sloshing_period(variant: &Variant, l0: f64) -> Result<CaseResult, String> {
