@@ -1,5 +1,5 @@
 """Speed against accuracy: the shipped schemes and the settings a user can change on them (kernel
-radius, pair collision, sound speed, Courant number) at three particle spacings, five accuracy
+radius, pair collision, sound speed, Courant number) at three particle spacings, six accuracy
 measures, each run timed. Writes docs/speed-accuracy.csv, docs/speed-accuracy.png (Pareto front
 marked) and the table between the `speed-accuracy` markers of docs/performance.md. Candidates
 that were measured and left the product (RECORDED) keep their rows in the CSV and on the chart,
@@ -39,7 +39,10 @@ CASES = {
     "dam-break-front": "dam-break front RMS error vs Martin & Moyce",
     "pressure-noise": "pressure noise (high-pass RMS / amplitude)",
     "impact-peak": "SPHERIC 10 impact peaks, RMS error of 2-member means",
+    "sloshing-damping": "first-mode damping ratio over the laminar estimate, minus 1",
 }
+SHORT = {"hydrostatic": "hydrostatic", "sloshing-period": "period", "dam-break-front": "dam-break front",
+         "pressure-noise": "pressure noise", "impact-peak": "impact peaks", "sloshing-damping": "excess damping"}
 # Variants as `mps-study --list` names them: a scheme and the FMU's overrides.
 VARIANTS = ["standard", "improved", "improved+courant-0.5", "improved+sound-speed-20", "improved+pair-collision",
             "improved+pair-collision+sound-speed-20", "improved+pair-collision+sound-speed-10", "improved+radius-3.1",
@@ -82,8 +85,9 @@ def pareto(points):
 
 
 def plot(rows, path):
-    fig, axes = plt.subplots(2, 3, figsize=(17, 8.5))
-    axes.flat[-1].axis("off")  # five measures on six panels: the last holds the legend
+    fig, axes = plt.subplots(2, 4, figsize=(22, 8.5))
+    for extra in axes.flat[len(CASES):]:  # the panel after the measures holds the legend
+        extra.axis("off")
     for ax, (case, title) in zip(axes.flat, CASES.items()):
         ok = [r for r in rows if r["case"] == case and r["error"] not in ("nan", "")]
         for k, variant in enumerate(DRAWN):
@@ -123,7 +127,7 @@ def plot(rows, path):
         ax.set_ylabel("error")
         ax.grid(alpha=0.3, which="both")
     handles, labels = axes.flat[0].get_legend_handles_labels()
-    axes.flat[-1].legend(handles, labels, loc="center", fontsize=9)
+    axes.flat[len(CASES)].legend(handles, labels, loc="center", fontsize=9)
     fig.suptitle("MpsTank: speed against accuracy (labels: particle spacing l0 in m; lower left is better)",
                  fontsize=11)
     fig.tight_layout()
@@ -144,21 +148,21 @@ def tick_seconds(v, _pos=None):
 
 
 def readme_table(rows):
-    lines = ["| variant | l0 [m] | hydrostatic | period | dam-break front | pressure noise | impact peaks | "
-             "wall s per sim. s (hydro / period / dam / noise / impact) |",
-             "|---|---|---|---|---|---|---|---|"]
+    short = [SHORT[c] for c in CASES]
+    lines = [f"| variant | l0 [m] | {' | '.join(short)} | wall s per sim. s ({' / '.join(short)}) |",
+             "|---|---|" + "---|" * (len(CASES) + 1)]
     for variant in DRAWN:
         for l0 in SPACINGS:
             sel = {r["case"]: r for r in rows if r["variant"] == variant and float(r["spacing_m"]) == l0}
-            if len(sel) < len(CASES):
+            if not sel:
                 continue
 
             def err(c):
-                e = sel[c]["error"]
-                return "failed" if e in ("nan", "") else f"{100 * float(e):.1f} %"
+                e = sel[c]["error"] if c in sel else "-"
+                return e if e == "-" else "failed" if e in ("nan", "") else f"{100 * float(e):.1f} %"
 
             def wall(c):
-                w = sel[c]["wall_per_simulated_s"]
+                w = sel[c]["wall_per_simulated_s"] if c in sel else "nan"
                 return "-" if w in ("nan", "") else f"{float(w):.1f}"
             name = f"{variant} (code at {RECORDED[variant]})" if variant in RECORDED else variant
             lines.append(f"| {name} | {l0:g} | " + " | ".join(err(c) for c in CASES) + " | "

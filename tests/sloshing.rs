@@ -60,3 +60,36 @@ fn first_mode_period_in_a_tank_that_is_no_multiple_of_the_spacing() {
         assert!(r.mean_error().abs() < 0.03, "{scheme:?}");
     }
 }
+
+/// The first mode's numerical damping in the default scheme and the FMU's default tank (1 m,
+/// 0.3 m deep; `validation::sloshing_damping`, the chart's `sloshing-damping` case) falls as
+/// the spacing halves from depth / 15 to depth / 30 (issue 48). It stays an order above the
+/// laminar estimate the linear model takes (docs/validation.md#the-first-modes-damping).
+#[test]
+fn first_mode_damping_falls_with_resolution_in_the_default_scheme() {
+    let scheme = PressureScheme::Smooth;
+    let zeta: Vec<f64> = [0.02, 0.01]
+        .into_iter()
+        .map(|l0| {
+            let settings = settings(scheme, &validation::tank(1.0, 0.3), l0);
+            let d = validation::sloshing_damping(settings).unwrap_or_else(|e| panic!("{e}"));
+            println!(
+                "{scheme:?} at l0 = {l0}: damping ratio {:.4} (runs {:?}), {:.1} times the \
+                 laminar {:.4} with the default side walls, {:.0} times {:.5} without",
+                d.mean(),
+                d.runs.damping_ratios,
+                d.mean() / d.laminar,
+                d.laminar,
+                d.mean() / d.laminar_2d,
+                d.laminar_2d
+            );
+            d.mean()
+        })
+        .collect();
+    assert!(
+        zeta[1] < zeta[0],
+        "damping ratio {:.4} at 0.01 m, {:.4} at 0.02 m",
+        zeta[1],
+        zeta[0]
+    );
+}

@@ -7,7 +7,7 @@
 
 use super::kernel::{LatticeConstants, weight};
 use super::neighbours::{NeighbourList, Pairs};
-use super::scheme::{PressureGradient, surface};
+use super::scheme::surface;
 use super::{DIM, Vec2};
 
 /// Everything an operator needs: the pairs of the current configuration and the lattice
@@ -66,19 +66,15 @@ impl Operators<'_> {
         self.neighbour_centroid(i).norm() > surface::CENTROID_OFFSET * l0
     }
 
-    /// Pressure gradient (D/n0) sum_j (p_j - p_ref) r_ij w / r^2 over the pressure-carrying
-    /// neighbours, with p_ref as `form` says: the smallest pressure of i and its neighbours
-    /// (Koshizuka et al. 1998) or p_i.
-    pub fn pressure_gradient(&self, i: usize, p: &[f64], form: PressureGradient) -> Vec2 {
-        let p_ref = match form {
-            PressureGradient::MinimumPressure => self.pressure_minimum(i, p),
-            PressureGradient::Difference | PressureGradient::Split => p[i],
-            PressureGradient::HalfMinimum => 0.5 * (p[i] + self.pressure_minimum(i, p)),
-        };
+    /// Pressure gradient, Koshizuka et al. (1998): (D/n0) sum_j (p_j - p_min) r_ij w / r^2 with
+    /// p_min the smallest pressure of i and its pressure-carrying neighbours; every pair force is
+    /// then repulsive (tensile-stable).
+    pub fn pressure_gradient(&self, i: usize, p: &[f64]) -> Vec2 {
+        let p_min = self.pressure_minimum(i, p);
         let mut g = Vec2::zeros();
         for (j, r_ij, r, w) in self.pairs(i) {
             if j < self.n_pressure {
-                g += r_ij * ((p[j] - p_ref) * w / (r * r));
+                g += r_ij * ((p[j] - p_min) * w / (r * r));
             }
         }
         g * (DIM as f64 / self.lattice.n0)
@@ -261,13 +257,8 @@ mod tests {
     fn gradients_reproduce_linear_fields_at(radius: f64) {
         with_ops_of_radius(0.01, radius, |ops, pos, c| {
             let p: Vec<f64> = pos.iter().map(|r| 3.0 + 2.0 * r.x - 5.0 * r.y).collect();
-            for form in [
-                PressureGradient::MinimumPressure,
-                PressureGradient::Difference,
-            ] {
-                let g = ops.pressure_gradient(c, &p, form);
-                assert!((g - Vec2::new(2.0, -5.0)).norm() < 1e-9, "{form:?}: {g}");
-            }
+            let g = ops.pressure_gradient(c, &p);
+            assert!((g - Vec2::new(2.0, -5.0)).norm() < 1e-9, "{g}");
         });
     }
 

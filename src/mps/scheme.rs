@@ -154,8 +154,6 @@ pub struct SchemeOptions {
     /// Dynamic particle collision after the pressure correction (Jandaghian, Krimi, Zarrati &
     /// Shakibaeinia 2021, [`pair_collision`](super::pair_collision)); `None` disables it.
     pub pair_collision: Option<PairCollision>,
-    /// The form of the pressure gradient of the correction.
-    pub pressure_gradient: PressureGradient,
     /// Effective radius re of every operator, in spacings (one neighbour list): 2.1 reaches
     /// the 12 nearest lattice neighbours, 2.6 the 20 nearest, 3.1 the 28 nearest. A wider
     /// kernel averages each operator over more particles, so a disordered arrangement disturbs
@@ -169,24 +167,6 @@ pub struct SchemeOptions {
     /// share of the compression, as the rigid wall does not compress. Without it a compressed
     /// column holds its weight with too small a pressure gradient.
     pub density_follows_compression: bool,
-}
-
-/// The form of the pressure gradient, (D/n0) sum_j (p_j - p_ref) r_ij w / r^2.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum PressureGradient {
-    /// p_ref = the smallest pressure of i and its neighbours (Koshizuka, Nobe & Oka 1998):
-    /// every pair force repulsive, so particles do not clump (tensile-stable). The term
-    /// (p_i - p_min) sum r_ij w / r^2 it adds to the consistent gradient pushes particles
-    /// apart wherever they sit unevenly, and damps the flow's motion with it.
-    MinimumPressure,
-    /// p_ref = p_i: the kernel-sum gradient alone, without that term and its damping. Pairs may
-    /// attract, so it needs the pair collision to keep particles from clumping.
-    Difference,
-    /// p_ref = (p_i + p_min) / 2: half the stabilising term.
-    HalfMinimum,
-    /// The velocity takes the difference gradient, the position the minimum-pressure one: the
-    /// stabilising term moves particles apart without accelerating them.
-    Split,
 }
 
 /// Parameters of the dynamic particle collision.
@@ -207,7 +187,6 @@ impl SchemeOptions {
             compressibility: 4.5e-10,
             sound_speed: None,
             pair_collision: None,
-            pressure_gradient: PressureGradient::MinimumPressure,
             kernel_radius: 2.1,
             density_follows_compression: false,
         }
@@ -276,30 +255,16 @@ impl SchemeOptions {
 
     /// These options with the dynamic particle collision a user sets: its onset distance in
     /// spacings, where 0 means the scheme's own and [`NO_PAIR_COLLISION`] none; any other
-    /// onset outside (0.5, 1] is kept for validation to refuse. Without the collision the
-    /// gradient is the minimum-pressure one, which needs none.
+    /// onset outside (0.5, 1] is kept for validation to refuse.
     pub fn with_pair_collision(self, onset: f64) -> Self {
-        if onset == NO_PAIR_COLLISION {
-            return Self {
-                pair_collision: None,
-                pressure_gradient: PressureGradient::MinimumPressure,
-                ..self
-            };
-        }
         Self {
             pair_collision: if onset == 0.0 {
                 self.pair_collision
+            } else if onset == NO_PAIR_COLLISION {
+                None
             } else {
                 Some(PairCollision { onset })
             },
-            ..self
-        }
-    }
-
-    /// These options with the pressure gradient's form a user sets (`None`: the scheme's own).
-    pub fn with_pressure_gradient(self, form: Option<PressureGradient>) -> Self {
-        Self {
-            pressure_gradient: form.unwrap_or(self.pressure_gradient),
             ..self
         }
     }
@@ -366,8 +331,6 @@ pub struct SchemeChoice {
     pub sound_speed: f64,
     /// Density feedback time \[s\] ([`SchemeOptions::with_density_feedback_time`]).
     pub density_feedback_time: f64,
-    /// The pressure gradient's form ([`SchemeOptions::with_pressure_gradient`]).
-    pub pressure_gradient: Option<PressureGradient>,
 }
 
 impl SchemeChoice {
@@ -386,7 +349,6 @@ impl SchemeChoice {
             .with_pair_collision(self.pair_collision)
             .with_kernel_radius(self.kernel_radius)
             .with_density_feedback_time(self.density_feedback_time)
-            .with_pressure_gradient(self.pressure_gradient)
     }
 }
 

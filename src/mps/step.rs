@@ -469,8 +469,7 @@ impl Solver {
         let compressed = self.settings.scheme.density_follows_compression;
         let (alpha, response) = (self.compressibility(), self.lattice.compression_response);
         let density = self.scene.density;
-        let form = self.settings.scheme.pressure_gradient;
-        let correction: Vec<(Vec2, Vec2)> = (0..n_f)
+        let correction: Vec<Vec2> = (0..n_f)
             .into_par_iter()
             .map(|i| {
                 let scale = if compressed {
@@ -479,20 +478,12 @@ impl Solver {
                 } else {
                     1.0
                 };
-                let dv = ops.pressure_gradient(i, pressure, form) * (-dt * scale / density);
-                let dx = match form {
-                    scheme::PressureGradient::Split => {
-                        let min = scheme::PressureGradient::MinimumPressure;
-                        ops.pressure_gradient(i, pressure, min) * (-dt * dt * scale / density)
-                    }
-                    _ => dv * dt,
-                };
-                (dv, dx)
+                ops.pressure_gradient(i, pressure) * (-dt * scale / density)
             })
             .collect();
-        for (i, (dv, dx)) in correction.iter().enumerate() {
-            state.velocity[i] += dv;
-            state.position[i] += dx;
+        for (i, c) in correction.iter().enumerate() {
+            state.velocity[i] += c;
+            state.position[i] += c * dt;
         }
     }
 

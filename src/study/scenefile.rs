@@ -259,7 +259,6 @@ impl Study {
                 pair_collision: f.solver.pair_collision,
                 sound_speed: f.solver.sound_speed,
                 density_feedback_time: f.solver.density_feedback_time,
-                pressure_gradient: None,
             }
             .options(scene.gravity, scene.fluid_depth),
             courant: f.solver.courant,

@@ -5,7 +5,7 @@ use super::martin_moyce;
 use super::signal::{self, fit_damped_period, mean};
 use super::spheric10;
 use crate::mps::kinematics::{AtRest, Harmonic};
-use crate::mps::scheme::{NO_PAIR_COLLISION, PressureGradient, PressureScheme, SchemeChoice};
+use crate::mps::scheme::{NO_PAIR_COLLISION, PressureScheme, SchemeChoice};
 use crate::mps::{SceneConfig, Solver, SolverSettings, TankKinematics, TankMotion, TankPose, Vec2};
 use std::f64::consts::PI;
 use std::time::Instant;
@@ -22,7 +22,7 @@ pub struct Variant {
 
 /// The modifiers a variant's name may carry, each with what it sets (the FMU parameter of the
 /// same name).
-pub const MODIFIERS: [(&str, &str); 9] = [
+pub const MODIFIERS: [(&str, &str); 6] = [
     ("radius-R", "solver.kernel_radius = R spacings"),
     (
         "pair-collision",
@@ -32,18 +32,6 @@ pub const MODIFIERS: [(&str, &str); 9] = [
     ("no-pair-collision", "solver.pair_collision = -1 (none)"),
     ("sound-speed-C", "solver.sound_speed = C m/s"),
     ("feedback-time-T", "solver.density_feedback_time = T s"),
-    (
-        "gradient-difference",
-        "pressure gradient p_j - p_i (no FMU parameter)",
-    ),
-    (
-        "gradient-half-minimum",
-        "pressure gradient p_j - (p_i + p_min) / 2",
-    ),
-    (
-        "gradient-split",
-        "velocity by p_j - p_i, position by p_j - p_min",
-    ),
 ];
 
 /// The Courant-number modifier `courant-C` (`solver.courant`), listed with [`MODIFIERS`].
@@ -85,12 +73,6 @@ impl Variant {
                 c.sound_speed = v;
             } else if let Some(t) = number("feedback-time-") {
                 c.density_feedback_time = t;
-            } else if part == "gradient-difference" {
-                c.pressure_gradient = Some(PressureGradient::Difference);
-            } else if part == "gradient-half-minimum" {
-                c.pressure_gradient = Some(PressureGradient::HalfMinimum);
-            } else if part == "gradient-split" {
-                c.pressure_gradient = Some(PressureGradient::Split);
             } else if let Some(v) = number("courant-") {
                 variant.courant = v;
             } else {
@@ -375,7 +357,7 @@ pub struct SloshingPeriods {
     pub exact: f64,
     /// Fitted period of each run \[s\].
     pub periods: Vec<f64>,
-    /// Fitted damping ratio of each run ([`signal::fit_damped`](super::signal::fit_damped)).
+    /// Fitted damping ratio of each run ([`signal::fit_damped`]).
     pub damping_ratios: Vec<f64>,
     pub simulated_s: f64,
     pub wall_s: f64,
