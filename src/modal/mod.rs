@@ -182,12 +182,7 @@ impl ModalTank {
     /// Builds the model at rest with the fill flat.
     pub fn new(scene: SceneConfig, settings: ModalSettings) -> Result<Self, SceneError> {
         validate(&scene, &settings)?;
-        let basin = Basin {
-            length: scene.tank_length,
-            depth: scene.fluid_depth,
-            pivot_x: scene.pivot.x,
-            pivot_z: scene.pivot.y,
-        };
+        let basin = Basin::of(&scene);
         let modes = basin.modes(settings.modes, scene.gravity);
         let damping = modes
             .iter()

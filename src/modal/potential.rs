@@ -43,6 +43,16 @@ pub struct Basin {
 }
 
 impl Basin {
+    /// The rectangle of `scene`: its length, fill and pivot.
+    pub fn of(scene: &crate::tank::SceneConfig) -> Self {
+        Self {
+            length: scene.tank_length,
+            depth: scene.fluid_depth,
+            pivot_x: scene.pivot.x,
+            pivot_z: scene.pivot.y,
+        }
+    }
+
     /// The first `n` natural modes under gravity `g`.
     pub fn modes(&self, n: usize, g: f64) -> Vec<Mode> {
         let (l, h, zp) = (self.length, self.depth, self.pivot_z);

@@ -8,7 +8,7 @@ pub fn mean(v: &[f64]) -> f64 {
 /// Least-squares fit of a damped oscillation y = exp(-d t) (A cos wt + B sin wt) + C: grid
 /// search over the period and decay rate, linear least squares for A, B, C. Returns the period.
 pub fn fit_damped_period(t: &[f64], y: &[f64], period_guess: f64) -> f64 {
-    coarse_fit(t, y, period_guess).period
+    fit_damped_coarse(t, y, period_guess).period
 }
 
 /// A fitted damped oscillation exp(-decay t) (A cos 2 pi t / period + B sin ...) + C.
@@ -27,10 +27,10 @@ impl DampedFit {
     }
 }
 
-/// [`fit_damped_period`]'s fit, refined around its optimum to a decay rate within 0.001 /s:
-/// the coarse grid's 0.1 /s steps are a damping ratio of about 0.02 at 1 s periods.
-pub fn fit_damped(t: &[f64], y: &[f64], period_guess: f64) -> DampedFit {
-    let coarse = coarse_fit(t, y, period_guess);
+/// The fit `coarse` of [`fit_damped_coarse`] (with the same `period_guess`), refined around
+/// its optimum to a decay rate within 0.001 /s: the coarse grid's 0.1 /s steps are a damping
+/// ratio of about 0.02 at 1 s periods.
+pub fn refine_damped(t: &[f64], y: &[f64], coarse: DampedFit, period_guess: f64) -> DampedFit {
     let period_step = 0.8 * period_guess / 400.0;
     let mut best = (f64::INFINITY, coarse);
     for pk in -20..=20 {
@@ -48,7 +48,9 @@ pub fn fit_damped(t: &[f64], y: &[f64], period_guess: f64) -> DampedFit {
     best.1
 }
 
-fn coarse_fit(t: &[f64], y: &[f64], period_guess: f64) -> DampedFit {
+/// The grid search of [`fit_damped_period`]: periods 0.6-1.4 times the guess in 400 steps,
+/// decay rates 0-3 /s in steps of 0.1 /s.
+pub fn fit_damped_coarse(t: &[f64], y: &[f64], period_guess: f64) -> DampedFit {
     let mut best = (
         f64::INFINITY,
         DampedFit {
@@ -137,7 +139,7 @@ mod tests {
             .iter()
             .map(|&tt| 0.02 + 0.5 * (-decay * (tt - 4.0)).exp() * (w * tt + 0.4).cos())
             .collect();
-        let fit = fit_damped(&t, &y, 1.2);
+        let fit = refine_damped(&t, &y, fit_damped_coarse(&t, &y, 1.2), 1.2);
         assert!((fit.period - period).abs() < 2e-3, "{fit:?}");
         assert!((fit.decay - decay).abs() < 2e-3, "{fit:?}");
         let zeta = decay / w;

@@ -2,7 +2,7 @@
 //! and published experiments, for any scheme variant and spacing, each timed.
 
 use super::martin_moyce;
-use super::signal::{self, fit_damped_period, mean};
+use super::signal::{self, mean};
 use super::spheric10;
 use crate::mps::kinematics::{AtRest, Harmonic};
 use crate::mps::scheme::{NO_PAIR_COLLISION, PressureScheme, SchemeChoice};
@@ -357,7 +357,7 @@ pub struct SloshingPeriods {
     pub exact: f64,
     /// Fitted period of each run \[s\].
     pub periods: Vec<f64>,
-    /// Fitted damping ratio of each run ([`signal::fit_damped`]).
+    /// Fitted damping ratio of each run ([`signal::refine_damped`]).
     pub damping_ratios: Vec<f64>,
     pub simulated_s: f64,
     pub wall_s: f64,
@@ -436,9 +436,11 @@ pub fn sloshing_periods_near(
                 x_cm.push(sum / fluid.len() as f64);
             }
         })?;
-        out.periods.push(fit_damped_period(&ts, &x_cm, exact));
-        out.damping_ratios
-            .push(signal::fit_damped(&ts, &x_cm, exact).damping_ratio());
+        // The period from the coarse grid, the damping from its refinement.
+        let coarse = signal::fit_damped_coarse(&ts, &x_cm, exact);
+        out.periods.push(coarse.period);
+        let refined = signal::refine_damped(&ts, &x_cm, coarse, exact);
+        out.damping_ratios.push(refined.damping_ratio());
         out.simulated_s += end;
         out.wall_s += wall;
         out.substeps += solver.substeps_total();
@@ -477,12 +479,7 @@ impl SloshingDamping {
 /// See [`SloshingDamping`].
 pub fn sloshing_damping(settings: SolverSettings) -> Result<SloshingDamping, String> {
     let scene = tank(1.0, 0.3);
-    let basin = crate::modal::potential::Basin {
-        length: scene.tank_length,
-        depth: scene.fluid_depth,
-        pivot_x: scene.pivot.x,
-        pivot_z: scene.pivot.y,
-    };
+    let basin = crate::modal::potential::Basin::of(&scene);
     let mode = basin.modes(1, scene.gravity)[0];
     let laminar = |breadth: f64| {
         crate::modal::potential::boundary_layer_damping(&mode, &basin, breadth, scene.viscosity)
