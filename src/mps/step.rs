@@ -15,7 +15,7 @@
 
 use super::energy::{self, EnergyBudget};
 use super::error::SolverError;
-use super::kinematics::{TankKinematics, TankMotion};
+use super::kinematics::TankMotion;
 use super::measure::escaped;
 use super::neighbours::{self, NeighbourList, Pairs};
 use super::operators::{self, Operators};
@@ -26,6 +26,7 @@ use super::pressure::{self, NOT_UNKNOWN, PressureSystem};
 use super::scheme::{self, SourceModel};
 use super::solver::{Solver, StepProfile};
 use super::{DIM, Vec2};
+use crate::tank::placement::{MatD, Placement, VecD, moment_bivector};
 use rayon::prelude::*;
 use std::time::Instant;
 
@@ -110,6 +111,7 @@ impl Solver {
                 time: t_next,
             }));
         }
+        let at_next = kin_next.placement(self.scene.pivot);
         let n_a = self.particles.n_active();
         let list = neighbours::build(&self.particles.position, n_a, self.search_radius());
         clock.lap(&mut profile.search);
@@ -123,7 +125,7 @@ impl Solver {
             let p = &self.particles;
             energy::mechanical(mass, g, &p.position[..n_f], &p.velocity[..n_f])
         };
-        let mut state = self.predict(&list, dt, &kin_next);
+        let mut state = self.predict(&list, dt, &at_next);
         let mut last_energy = fluid_energy(&state);
         budget.viscosity = state.viscous_energy;
         // Gravity's part of the prediction; the pressure correction's is added to it below.
@@ -167,7 +169,7 @@ impl Solver {
             .map_err(SubstepFailure::Fatal)?;
         clock.lap(&mut profile.solve);
 
-        let shift = self.shifts(&ops, &list, &surface, &state, dt, &kin_next);
+        let shift = self.shifts(&ops, &list, &surface, &state, dt, &at_next);
         self.correct(&ops, &solved.pressure, &mut state, dt);
         budget.pressure += phase(&state);
         for (x, s) in state.position.iter_mut().zip(&shift) {
@@ -183,9 +185,9 @@ impl Solver {
         }
         budget.shifting += phase(&state);
 
-        let health = self.guard_and_check(&mut state, &solved.pressure, dt, &kin_next)?;
+        let health = self.guard_and_check(&mut state, &solved.pressure, dt, &at_next)?;
         budget.wall_guard = phase(&state);
-        let (force, moment) = self.loads_on_tank(&state, dt, &kin_next);
+        let (force, moment) = self.loads_on_tank(&state, dt, &at_next);
         clock.lap(&mut profile.correction);
         Ok(SubstepResult {
             position: state.position,
@@ -217,9 +219,9 @@ impl Solver {
     /// Explicit prediction of the fluid's velocity (viscosity and gravity) at the start
     /// positions and of its positions; walls and dummies placed where the tank puts them at
     /// the sub-step's end.
-    fn predict(&self, list: &NeighbourList, dt: f64, kin_next: &TankKinematics) -> Predicted {
+    fn predict(&self, list: &NeighbourList, dt: f64, at_next: &Placement<2>) -> Predicted {
         let p = &self.particles;
-        let (n_f, n, pivot) = (p.n_fluid, p.len(), self.scene.pivot);
+        let (n_f, n) = (p.n_fluid, p.len());
         let gravity = Vec2::new(0.0, -self.scene.gravity);
         let nu = self.scene.viscosity;
         let mass = self.particle_mass();
@@ -242,7 +244,7 @@ impl Solver {
                     let viscous = (u + visc * dt).norm_squared() - u.norm_squared();
                     (u + (visc + gravity) * dt, viscous)
                 } else {
-                    (kin_next.velocity_of(p.home(i), pivot), 0.0)
+                    (at_next.velocity_of(p.home(i)), 0.0)
                 }
             })
             .unzip();
@@ -252,7 +254,7 @@ impl Solver {
                 if i < n_f {
                     p.position[i] + velocity[i] * dt
                 } else {
-                    kin_next.to_inertial(p.home(i), pivot)
+                    at_next.to_inertial(p.home(i))
                 }
             })
             .collect();
@@ -419,14 +421,14 @@ impl Solver {
         surface: &[bool],
         state: &Predicted,
         dt: f64,
-        kin_next: &TankKinematics,
+        at_next: &Placement<2>,
     ) -> Vec<Vec2> {
         let opts = &self.settings.scheme;
         if opts.shifting <= 0.0 {
             return Vec::new();
         }
         let (n_f, n_a) = (self.particles.n_fluid, self.particles.n_active());
-        let (l0, n0, pivot) = (self.spacing(), self.lattice.n0, self.scene.pivot);
+        let (l0, n0) = (self.spacing(), self.lattice.n0);
         (0..n_f)
             .into_par_iter()
             .map(|i| {
@@ -445,8 +447,7 @@ impl Solver {
                 // The diffusion coefficient scales with the distance the particle travels in
                 // the step, so slow flows are hardly shifted; capped so that a fast flow's
                 // shift stays within the neighbour-list skin.
-                let u_rel =
-                    state.velocity[i] - kin_next.velocity_at_inertial(state.position[i], pivot);
+                let u_rel = state.velocity[i] - at_next.velocity_at_inertial(state.position[i]);
                 let coef = (opts.shifting * l0 * u_rel.norm() * dt)
                     .min(scheme::SHIFTING_MAX_DIFFUSION * l0 * l0);
                 let d = g * (-(DIM as f64) / n0 * coef);
@@ -547,14 +548,15 @@ impl Solver {
         state: &mut Predicted,
         pressure: &[f64],
         dt: f64,
-        kin_next: &TankKinematics,
+        at_next: &Placement<2>,
     ) -> Result<Health, SubstepFailure> {
         let p = &self.particles;
         let sc = &self.scene;
-        let (n_f, l0, pivot) = (p.n_fluid, self.spacing(), sc.pivot);
+        let (n_f, l0) = (p.n_fluid, self.spacing());
         let t_next = self.time + dt;
         let e = scheme::collision::RESTITUTION;
-        let (kin_now, skin_move, l_half) = (self.kinematics, 0.5 * self.skin() * l0, 0.5 * l0);
+        let at_now = self.kinematics.placement(sc.pivot);
+        let (skin_move, l_half) = (0.5 * self.skin() * l0, 0.5 * l0);
         let walls = (Vec2::new(sc.tank_length, sc.tank_height), skin_move);
         let outline = self.outline.as_ref();
         let checks: Vec<(f64, bool, f64, Option<SolverError>)> = state.position[..n_f]
@@ -562,9 +564,8 @@ impl Solver {
             .zip(state.velocity[..n_f].par_iter_mut())
             .enumerate()
             .map(|(i, (x, u))| {
-                let moved =
-                    (kin_next.to_tank(*x, pivot) - kin_now.to_tank(p.position[i], pivot)).norm();
-                let contact = keep_inside(kin_next, pivot, walls, e, x, u);
+                let moved = (at_next.to_tank(*x) - at_now.to_tank(p.position[i])).norm();
+                let contact = keep_inside(at_next, walls, e, x, u);
                 let non_finite = |quantity| {
                     Some(SolverError::NonFinite {
                         quantity,
@@ -581,7 +582,7 @@ impl Solver {
                 if !pressure[i].is_finite() {
                     return (moved, contact, 0.0, non_finite("pressure"));
                 }
-                let q_new = kin_next.to_tank(*x, pivot);
+                let q_new = at_next.to_tank(*x);
                 let outside = q_new.x < -l_half
                     || q_new.x > sc.tank_length + l_half
                     || q_new.y < -l_half
@@ -593,7 +594,7 @@ impl Solver {
                     tank_z: q_new.y,
                     time: t_next,
                 });
-                let u_rel = (*u - kin_next.velocity_at_inertial(*x, pivot)).norm();
+                let u_rel = (*u - at_next.velocity_at_inertial(*x)).norm();
                 (moved, contact, u_rel * dt / l0, err)
             })
             .collect();
@@ -626,21 +627,20 @@ impl Solver {
     /// the fluid's momentum balance: the tank and gravity are the only external forces on the
     /// fluid, so F_tank = -sum m (du/dt - g). Exact in the mean whatever the pressure noise
     /// (Newton's third law), unlike a pressure integral.
-    fn loads_on_tank(&self, state: &Predicted, dt: f64, kin_next: &TankKinematics) -> (Vec2, f64) {
+    fn loads_on_tank(&self, state: &Predicted, dt: f64, at_next: &Placement<2>) -> (Vec2, f64) {
         let p = &self.particles;
         let gravity = Vec2::new(0.0, -self.scene.gravity);
         let mass = self.particle_mass();
-        let origin = Vec2::new(kin_next.pose.x, kin_next.pose.z) + self.scene.pivot;
+        let centre = at_next.origin + at_next.pivot;
         let (f, m) = (0..p.n_fluid)
             .map(|i| {
                 let fi = ((state.velocity[i] - p.velocity[i]) / dt - gravity) * mass;
-                let arm = state.position[i] - origin;
-                (fi, arm.x * fi.y - arm.y * fi.x)
+                (fi, moment_bivector(state.position[i] - centre, fi))
             })
-            .fold((Vec2::zeros(), 0.0), |(fa, ma), (fi, mi)| {
+            .fold((Vec2::zeros(), MatD::<2>::zeros()), |(fa, ma), (fi, mi)| {
                 (fa + fi, ma + mi)
             });
-        (-f, -m)
+        (-f, -m[(1, 0)])
     }
 }
 
@@ -649,37 +649,37 @@ impl Solver {
 /// into that wall, relative to the wall, with restitution `e`. Returns whether it did. One
 /// further out has gone through the wall layer: that is left for the escape check to report,
 /// not hidden.
-pub(super) fn keep_inside(
-    kin: &TankKinematics,
-    pivot: Vec2,
-    (bounds, band): (Vec2, f64),
+pub(super) fn keep_inside<const D: usize>(
+    at: &Placement<D>,
+    (bounds, band): (VecD<D>, f64),
     e: f64,
-    x: &mut Vec2,
-    u: &mut Vec2,
+    x: &mut VecD<D>,
+    u: &mut VecD<D>,
 ) -> bool {
-    let q = kin.to_tank(*x, pivot);
-    let inside = q.sup(&Vec2::zeros()).inf(&bounds);
+    let q = at.to_tank(*x);
+    let inside = q.sup(&VecD::<D>::zeros()).inf(&bounds);
     if inside == q || (inside - q).amax() > band {
         return false;
     }
-    let wall = kin.velocity_of(inside, pivot);
-    let mut rel = kin.rotate_to_tank(*u - wall);
-    for axis in 0..2 {
+    let wall = at.velocity_of(inside);
+    let mut rel = at.rotate_to_tank(*u - wall);
+    for axis in 0..D {
         if q[axis] < 0.0 {
             rel[axis] = rel[axis].max(-e * rel[axis]);
         } else if q[axis] > bounds[axis] {
             rel[axis] = rel[axis].min(-e * rel[axis]);
         }
     }
-    *x = kin.to_inertial(inside, pivot);
-    *u = wall + kin.rotate_to_inertial(rel);
+    *x = at.to_inertial(inside);
+    *u = wall + at.rotate_to_inertial(rel);
     true
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::mps::kinematics::TankPose;
+    use crate::mps::kinematics::{TankKinematics, TankPose};
+    use crate::tank::six_dof::{SixDofKinematics, SixDofPose};
 
     #[test]
     fn the_wall_guard_puts_a_particle_back_on_the_wall_it_crossed() {
@@ -697,7 +697,7 @@ mod tests {
         let q_out = Vec2::new(1.004, 0.502);
         let mut x = kin.to_inertial(q_out, pivot);
         let mut u = kin.velocity_of(Vec2::new(1.0, 0.5), pivot) + kin.rotate_to_inertial(rel_in);
-        assert!(keep_inside(&kin, pivot, walls, e, &mut x, &mut u));
+        assert!(keep_inside(&kin.placement(pivot), walls, e, &mut x, &mut u));
         let q = kin.to_tank(x, pivot);
         assert!((q - Vec2::new(1.0, 0.5)).norm() < 1e-12, "{q:?}");
         let rel = kin.rotate_to_tank(u - kin.velocity_of(q, pivot));
@@ -710,7 +710,7 @@ mod tests {
         let rel_away = Vec2::new(0.3, -0.1);
         let mut x = kin.to_inertial(q_out, pivot);
         let mut u = kin.velocity_of(Vec2::new(0.0, 0.2), pivot) + kin.rotate_to_inertial(rel_away);
-        assert!(keep_inside(&kin, pivot, walls, e, &mut x, &mut u));
+        assert!(keep_inside(&kin.placement(pivot), walls, e, &mut x, &mut u));
         let q = kin.to_tank(x, pivot);
         assert!((q - Vec2::new(0.0, 0.2)).norm() < 1e-12, "{q:?}");
         let rel = kin.rotate_to_tank(u - kin.velocity_of(q, pivot));
@@ -720,8 +720,37 @@ mod tests {
         for q in [Vec2::new(1.02, 0.2), Vec2::new(0.3, 0.1)] {
             let (x0, u0) = (kin.to_inertial(q, pivot), Vec2::new(1.0, -2.0));
             let (mut x, mut u) = (x0, u0);
-            assert!(!keep_inside(&kin, pivot, walls, e, &mut x, &mut u));
+            assert!(!keep_inside(
+                &kin.placement(pivot),
+                walls,
+                e,
+                &mut x,
+                &mut u
+            ));
             assert_eq!((x, u), (x0, u0));
         }
+    }
+
+    #[test]
+    fn the_wall_guard_works_on_every_face_of_a_box() {
+        // A 1 m x 0.4 m x 0.5 m box rolled, pitched and yawed, moving and spinning.
+        let kin = SixDofKinematics {
+            pose: SixDofPose::new([0.2, -0.1, 0.05, 0.2, -0.15, 0.3]),
+            velocity: SixDofPose::new([0.5, 0.2, -0.1, 0.4, 0.3, -0.2]),
+            acceleration: SixDofPose::ZERO,
+        };
+        let at = kin.placement(VecD::<3>::new(0.5, 0.2, 0.0));
+        let (bounds, e) = (VecD::<3>::new(1.0, 0.4, 0.5), 0.2);
+        // Beyond the far breadth face and the floor, moving into both.
+        let q_out = VecD::<3>::new(0.3, 0.403, -0.002);
+        let on_wall = VecD::<3>::new(0.3, 0.4, 0.0);
+        let rel_in = VecD::<3>::new(0.1, 1.5, -0.8);
+        let mut x = at.to_inertial(q_out);
+        let mut u = at.velocity_of(on_wall) + at.rotate_to_inertial(rel_in);
+        assert!(keep_inside(&at, (bounds, 0.01), e, &mut x, &mut u));
+        assert!((at.to_tank(x) - on_wall).norm() < 1e-12);
+        let rel = at.rotate_to_tank(u - at.velocity_of(on_wall));
+        let reflected = VecD::<3>::new(0.1, -e * 1.5, e * 0.8);
+        assert!((rel - reflected).norm() < 1e-12, "{rel:?}");
     }
 }

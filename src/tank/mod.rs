@@ -5,6 +5,8 @@
 
 pub mod geometry;
 pub mod kinematics;
+pub mod placement;
+pub mod six_dof;
 
 pub use geometry::{Internal, Outline, SectionShape, TankGeometry};
 
