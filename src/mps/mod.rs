@@ -12,6 +12,7 @@ pub mod parallel;
 pub mod particles;
 pub mod physics;
 pub mod pressure;
+pub mod prism;
 pub mod scene;
 pub mod scheme;
 pub mod section;

@@ -1,7 +1,7 @@
 //! Structure-of-arrays particle store. Fluid particles come first, then the wall layer that
 //! carries pressure, then the dummy layers that only complete the particle number density.
 
-use super::Vec2;
+use crate::tank::placement::VecD;
 
 /// Role of a particle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -14,15 +14,15 @@ pub enum Kind {
     Dummy = 2,
 }
 
-/// All particles of a scene. Wall and dummy indices are stable for the whole run; the solver
-/// re-sorts the fluid particles by cell now and then (memory locality), so a fluid particle is
-/// known by its `id`, not by its index.
+/// All particles of a scene in D dimensions (z the last axis). Wall and dummy indices are
+/// stable for the whole run; the solver re-sorts the fluid particles by cell now and then
+/// (memory locality), so a fluid particle is known by its `id`, not by its index.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Particles {
+pub struct Particles<const D: usize = 2> {
     /// Inertial positions \[m\].
-    pub position: Vec<Vec2>,
+    pub position: Vec<VecD<D>>,
     /// Inertial velocities [m/s].
-    pub velocity: Vec<Vec2>,
+    pub velocity: Vec<VecD<D>>,
     /// Gauge pressure \[Pa\] (0 for dummies).
     pub pressure: Vec<f64>,
     /// Number of the particle when the scene was built (a permutation of 0..len).
@@ -32,33 +32,35 @@ pub struct Particles {
     /// Number of wall-layer particles (indices n_fluid..n_fluid + n_wall).
     pub n_wall: usize,
     /// Tank-frame positions of wall and dummy particles (fixed), indexed from n_fluid.
-    pub boundary_home: Vec<Vec2>,
+    pub boundary_home: Vec<VecD<D>>,
     /// Outward unit normal (tank frame) of each wall-layer particle; zero at corners, which
     /// represent no wall area.
-    pub wall_normal: Vec<Vec2>,
+    pub wall_normal: Vec<VecD<D>>,
     /// The piece of wall surface each wall-layer particle stands for.
     pub wall_patch: Vec<WallPatch>,
 }
 
 /// The wall surface a wall-layer particle stands for: its pressure acts on `length` of wall
-/// (times the breadth), `depth` in front of it.
+/// (times the breadth; in 3D, `length` is an area), `depth` in front of it.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct WallPatch {
-    /// The wall's edge: the rectangle's wall (`Wall as usize`) or the outline's edge index.
+    /// The wall's edge: the rectangle's wall (`Wall as usize`) or the outline's edge index (in
+    /// 3D also the end faces, [`crate::mps::prism`]).
     pub edge: u32,
-    /// Length of wall surface \[m\]; 0 at a corner of the rectangle, which stands for none.
+    /// Length of wall surface \[m\] (in 3D its area \[m2\]); 0 at a corner, which stands for
+    /// none.
     pub length: f64,
     /// Distance from the wall surface to the particle, behind the surface \[m\].
     pub depth: f64,
 }
 
-impl Particles {
+impl<const D: usize> Particles<D> {
     /// Particles at rest in the tank frame: the fluid's, then the boundary's (the wall layer,
     /// one entry of `wall_normal` and `wall_patch` each, then the dummies).
     pub fn at_rest(
-        fluid: Vec<Vec2>,
-        boundary_home: Vec<Vec2>,
-        wall_normal: Vec<Vec2>,
+        fluid: Vec<VecD<D>>,
+        boundary_home: Vec<VecD<D>>,
+        wall_normal: Vec<VecD<D>>,
         wall_patch: Vec<WallPatch>,
     ) -> Self {
         let (n_fluid, n_wall) = (fluid.len(), wall_normal.len());
@@ -66,7 +68,7 @@ impl Particles {
         position.extend_from_slice(&boundary_home);
         let n = position.len();
         Self {
-            velocity: vec![Vec2::zeros(); n],
+            velocity: vec![VecD::<D>::zeros(); n],
             pressure: vec![0.0; n],
             position,
             id: (0..n as u32).collect(),
@@ -113,7 +115,7 @@ impl Particles {
 
     /// Tank-frame home position of boundary particle `i` (i >= n_fluid).
     #[inline]
-    pub fn home(&self, i: usize) -> Vec2 {
+    pub fn home(&self, i: usize) -> VecD<D> {
         self.boundary_home[i - self.n_fluid]
     }
 }

@@ -66,7 +66,7 @@ impl ParticleLayout {
 }
 
 /// Whole particles along a length at about `spacing` apart (at least one).
-fn count_along(length: f64, spacing: f64) -> i64 {
+pub(super) fn count_along(length: f64, spacing: f64) -> i64 {
     ((length / spacing).round() as i64).max(1)
 }
 

@@ -23,21 +23,21 @@ use super::scene::{DUMMY_LAYERS, ParticleLayout};
 use crate::tank::{Outline, SceneConfig};
 
 /// The lattice of a section: where its points are and which is which.
-struct SectionLattice {
+pub(super) struct SectionLattice {
     /// First column and row (negative: outside the box).
     i0: i64,
     k0: i64,
-    columns: i64,
-    rows: i64,
+    pub(super) columns: i64,
+    pub(super) rows: i64,
     /// 0 in the liquid's space, d for a point d Chebyshev steps outside it (up to the dummy
     /// layers' reach), `u8::MAX` beyond.
     layer: Vec<u8>,
 }
 
-const BEYOND: u8 = u8::MAX;
+pub(super) const BEYOND: u8 = u8::MAX;
 
 impl SectionLattice {
-    fn new(tank: &SceneConfig, outline: &Outline, lay: &ParticleLayout) -> Self {
+    pub(super) fn new(tank: &SceneConfig, outline: &Outline, lay: &ParticleLayout) -> Self {
         let reach = 1 + DUMMY_LAYERS;
         let rows_in_box = (tank.tank_height / lay.dz).ceil() as i64;
         let (i0, k0) = (-reach, -reach);
@@ -89,7 +89,7 @@ impl SectionLattice {
     }
 
     /// The tank-frame position of lattice point (i, k), counted from (i0, k0).
-    fn point(&self, lay: &ParticleLayout, i: i64, k: i64) -> Vec2 {
+    pub(super) fn point(&self, lay: &ParticleLayout, i: i64, k: i64) -> Vec2 {
         Vec2::new(
             ((i + self.i0) as f64 + 0.5) * lay.dx,
             ((k + self.k0) as f64 + 0.5) * lay.dz,
@@ -100,16 +100,27 @@ impl SectionLattice {
     /// a lattice axis (a face of the wall); one that touches the liquid only across a diagonal
     /// is a corner of the staircase, as the rectangle's corners are.
     fn faces_in_layer_one(&self) -> impl Iterator<Item = bool> + '_ {
-        let at = move |i: i64, k: i64| {
-            (0..self.columns).contains(&i)
-                && (0..self.rows).contains(&k)
-                && self.layer[(k * self.columns + i) as usize] == 0
-        };
         (0..self.rows).flat_map(move |k| {
             (0..self.columns)
-                .filter(move |&i| self.layer[(k * self.columns + i) as usize] == 1)
-                .map(move |i| at(i - 1, k) || at(i + 1, k) || at(i, k - 1) || at(i, k + 1))
+                .filter(move |&i| self.layer_at(i, k) == 1)
+                .map(move |i| self.is_face(i, k))
         })
+    }
+
+    /// The layer of lattice point (i, k): 0 in the liquid's space, `BEYOND` off the lattice.
+    pub(super) fn layer_at(&self, i: i64, k: i64) -> u8 {
+        if (0..self.columns).contains(&i) && (0..self.rows).contains(&k) {
+            self.layer[(k * self.columns + i) as usize]
+        } else {
+            BEYOND
+        }
+    }
+
+    /// Whether a liquid point lies next to point (i, k) along a lattice axis.
+    pub(super) fn is_face(&self, i: i64, k: i64) -> bool {
+        [(i - 1, k), (i + 1, k), (i, k - 1), (i, k + 1)]
+            .iter()
+            .any(|&(ii, kk)| self.layer_at(ii, kk) == 0)
     }
 
     fn points_in_layer(&self, lay: &ParticleLayout, d: u8) -> impl Iterator<Item = Vec2> + '_ {
@@ -127,7 +138,7 @@ pub const CORNER: u32 = u32::MAX;
 
 /// Whether a point of the liquid's space starts as liquid: below the fill and within the
 /// dam-break column.
-fn in_fill(tank: &SceneConfig, q: Vec2) -> bool {
+pub(super) fn in_fill(tank: &SceneConfig, q: Vec2) -> bool {
     q.y < tank.fluid_depth && q.x < tank.fill_length()
 }
 

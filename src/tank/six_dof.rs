@@ -150,7 +150,11 @@ mod tests {
         let f = [0.1, 0.7, -0.4, 1.2, 0.3, -0.9];
         let c = |k: usize, d: u32| {
             let ph = w[k] * t + f[k];
-            let s = if d.is_multiple_of(2) { ph.sin() } else { ph.cos() };
+            let s = if d.is_multiple_of(2) {
+                ph.sin()
+            } else {
+                ph.cos()
+            };
             let sign = if d >= 2 { -1.0 } else { 1.0 };
             sign * amp[k] * w[k].powi(d as i32) * s
         };
