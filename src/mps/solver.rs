@@ -43,6 +43,13 @@ pub struct SolverSettings {
     pub threads: usize,
 }
 
+impl SolverSettings {
+    /// Neighbour-list skin over l0: pairs may close in by this much within a sub-step.
+    pub fn skin(&self) -> f64 {
+        (2.5 * self.courant).max(0.5)
+    }
+}
+
 impl Default for SolverSettings {
     fn default() -> Self {
         Self {
@@ -481,7 +488,8 @@ impl Solver {
             report.trapped_unknowns = result.trapped;
             report.wall_contacts += result.wall_contacts;
             report.force += kin.rotate_to_tank(result.force) * dt;
-            report.moment += result.moment * dt;
+            // The 2D moment turning +x toward +z: the bivector's (1, 0) entry.
+            report.moment += result.moment[(1, 0)] * dt;
             report.profile.add(&result.profile);
             report.energy.add(&result.energy);
             let p = self.sensor_pressures();
@@ -595,9 +603,9 @@ impl Solver {
         }
     }
 
-    /// Neighbour-list skin over l0: pairs may close in by this much within a sub-step.
+    /// Neighbour-list skin over l0 ([`SolverSettings::skin`]).
     pub(super) fn skin(&self) -> f64 {
-        (2.5 * self.settings.courant).max(0.5)
+        self.settings.skin()
     }
 
     /// Radius of the neighbour lists (and side of the search cells): re plus the skin.

@@ -13,27 +13,30 @@
 //!
 //! A sub-step reads the solver's state and returns a `SubstepResult`; the caller commits it.
 
+use super::Vec2;
 use super::energy::{self, EnergyBudget};
 use super::error::SolverError;
+use super::kernel::LatticeConstants;
 use super::kinematics::TankMotion;
 use super::measure::escaped;
 use super::neighbours::{self, NeighbourList, Pairs};
 use super::operators::{self, Operators};
 use super::pair_collision;
+use super::particles::Particles;
 use super::pressure::pcg::{self, Preconditioner};
 use super::pressure::reuse::FrozenMultigrid;
 use super::pressure::{self, NOT_UNKNOWN, PressureSystem};
 use super::scheme::{self, SourceModel};
-use super::solver::{Solver, StepProfile};
-use super::{DIM, Vec2};
+use super::solver::{Solver, SolverSettings, StepProfile};
+use crate::tank::Outline;
 use crate::tank::placement::{MatD, Placement, VecD, moment_bivector};
 use rayon::prelude::*;
 use std::time::Instant;
 
 /// Result of a sub-step before it is committed.
-pub(super) struct SubstepResult {
-    pub position: Vec<Vec2>,
-    pub velocity: Vec<Vec2>,
+pub(super) struct SubstepResult<const D: usize = 2> {
+    pub position: Vec<VecD<D>>,
+    pub velocity: Vec<VecD<D>>,
     pub pressure: Vec<f64>,
     pub density_number: Vec<f64>,
     pub iterations: usize,
@@ -45,9 +48,9 @@ pub(super) struct SubstepResult {
     /// Fluid particles the wall guard put back inside the tank.
     pub wall_contacts: usize,
     /// Force of the fluid on the tank in this sub-step, inertial frame \[N\].
-    pub force: Vec2,
-    /// Its moment about the pivot [N m].
-    pub moment: f64,
+    pub force: VecD<D>,
+    /// Its moment about the pivot as a skew matrix ([`moment_bivector`]) [N m].
+    pub moment: MatD<D>,
     pub ppe_multigrid: Option<FrozenMultigrid>,
     pub profile: StepProfile,
     /// What each phase did to the fluid's mechanical energy.
@@ -76,9 +79,9 @@ impl PhaseClock {
 }
 
 /// The particles' predicted state, which the phases after the prediction update in place.
-struct Predicted {
-    position: Vec<Vec2>,
-    velocity: Vec<Vec2>,
+struct Predicted<const D: usize> {
+    position: Vec<VecD<D>>,
+    velocity: Vec<VecD<D>>,
     /// The viscous term's change of the fluid's kinetic energy in the prediction \[J\].
     viscous_energy: f64,
 }
@@ -98,12 +101,12 @@ struct Health {
 }
 
 impl Solver {
+    /// One sub-step of the 2D tank under `motion`.
     pub(super) fn substep(
         &self,
         dt: f64,
         motion: &dyn TankMotion,
     ) -> Result<SubstepResult, SubstepFailure> {
-        let (mut profile, mut clock) = (StepProfile::default(), PhaseClock::start());
         let t_next = self.time + dt;
         let kin_next = motion.kinematics(t_next);
         if !kin_next.is_finite() {
@@ -111,27 +114,93 @@ impl Solver {
                 time: t_next,
             }));
         }
-        let at_next = kin_next.placement(self.scene.pivot);
+        self.step_context()
+            .substep(dt, &kin_next.placement(self.scene.pivot))
+    }
+
+    /// What a sub-step of this solver reads.
+    fn step_context(&self) -> StepContext<'_, 2> {
+        let sc = &self.scene;
+        StepContext {
+            settings: &self.settings,
+            lattice: self.lattice,
+            particles: &self.particles,
+            ppe_multigrid: self.ppe_multigrid.as_ref(),
+            time: self.time,
+            now: self.kinematics.placement(sc.pivot),
+            spacing: self.spacing(),
+            particle_mass: self.particle_mass(),
+            density: sc.density,
+            viscosity: sc.viscosity,
+            gravity: sc.gravity,
+            bounds: Vec2::new(sc.tank_length, sc.tank_height),
+            outline: self.outline.as_ref(),
+        }
+    }
+}
+
+/// What a sub-step reads, in D dimensions (z the last axis): the particles and the kept
+/// multigrid hierarchy, the scheme, where the tank is, and the scene's constants.
+pub(super) struct StepContext<'a, const D: usize> {
+    pub settings: &'a SolverSettings,
+    pub lattice: LatticeConstants,
+    pub particles: &'a Particles<D>,
+    pub ppe_multigrid: Option<&'a FrozenMultigrid>,
+    pub time: f64,
+    /// Where the tank is at `time`.
+    pub now: Placement<D>,
+    /// The kernel's spacing l0 \[m\].
+    pub spacing: f64,
+    pub particle_mass: f64,
+    pub density: f64,
+    pub viscosity: f64,
+    pub gravity: f64,
+    /// The tank's box: its inner size along each axis, tank frame \[m\].
+    pub bounds: VecD<D>,
+    /// The section of a shaped tank (in 3D, the x-z plane of the extruded section).
+    pub outline: Option<&'a Outline>,
+}
+
+/// Gravity, along -z (the last axis).
+fn down<const D: usize>(g: f64) -> VecD<D> {
+    let mut v = VecD::<D>::zeros();
+    v[D - 1] = -g;
+    v
+}
+
+/// The section-plane (x, z) coordinates of a tank-frame point.
+fn in_section<const D: usize>(q: VecD<D>) -> Vec2 {
+    Vec2::new(q[0], q[D - 1])
+}
+
+impl<const D: usize> StepContext<'_, D> {
+    /// One sub-step of `dt` with the tank where `at_next` puts it at its end.
+    pub(super) fn substep(
+        &self,
+        dt: f64,
+        at_next: &Placement<D>,
+    ) -> Result<SubstepResult<D>, SubstepFailure> {
+        let (mut profile, mut clock) = (StepProfile::default(), PhaseClock::start());
         let n_a = self.particles.n_active();
         let list = neighbours::build(&self.particles.position, n_a, self.search_radius());
         clock.lap(&mut profile.search);
 
         let n_f = self.particles.n_fluid;
-        let (mass, g) = (self.particle_mass(), self.scene.gravity);
+        let (mass, g) = (self.particle_mass, self.gravity);
         let fluid_energy =
-            |s: &Predicted| energy::mechanical(mass, g, &s.position[..n_f], &s.velocity[..n_f]);
+            |s: &Predicted<D>| energy::mechanical(mass, g, &s.position[..n_f], &s.velocity[..n_f]);
         let mut budget = EnergyBudget::default();
         let start_energy = {
             let p = &self.particles;
             energy::mechanical(mass, g, &p.position[..n_f], &p.velocity[..n_f])
         };
-        let mut state = self.predict(&list, dt, &at_next);
+        let mut state = self.predict(&list, dt, at_next);
         let mut last_energy = fluid_energy(&state);
         budget.viscosity = state.viscous_energy;
         // Gravity's part of the prediction; the pressure correction's is added to it below.
         budget.pressure = last_energy - start_energy - state.viscous_energy;
         // Each phase's change of the fluid's energy, from the last phase's.
-        let mut phase = |s: &Predicted| {
+        let mut phase = |s: &Predicted<D>| {
             let e = fluid_energy(s);
             let change = e - last_energy;
             last_energy = e;
@@ -151,7 +220,7 @@ impl Solver {
             .into_par_iter()
             .map(|i| ops.number_density(i))
             .collect();
-        let l0 = self.spacing();
+        let l0 = self.spacing;
         let surface: Vec<bool> = (0..n_a)
             .into_par_iter()
             .map(|i| ops.is_surface(i, density_number[i], l0))
@@ -160,7 +229,7 @@ impl Solver {
         clock.lap(&mut profile.density);
 
         let alpha_over_dt2 = self.compressibility() / (dt * dt);
-        let system = pressure::assemble(&ops, &surface, self.scene.density, alpha_over_dt2);
+        let system = pressure::assemble(&ops, &surface, self.density, alpha_over_dt2);
         clock.lap(&mut profile.assembly);
         let (rhs, start) = self.pressure_equation(&ops, &system, &density_number, &state, dt);
         clock.lap(&mut profile.density);
@@ -169,7 +238,7 @@ impl Solver {
             .map_err(SubstepFailure::Fatal)?;
         clock.lap(&mut profile.solve);
 
-        let shift = self.shifts(&ops, &list, &surface, &state, dt, &at_next);
+        let shift = self.shifts(&ops, &list, &surface, &state, dt, at_next);
         self.correct(&ops, &solved.pressure, &mut state, dt);
         budget.pressure += phase(&state);
         for (x, s) in state.position.iter_mut().zip(&shift) {
@@ -185,9 +254,9 @@ impl Solver {
         }
         budget.shifting += phase(&state);
 
-        let health = self.guard_and_check(&mut state, &solved.pressure, dt, &at_next)?;
+        let health = self.guard_and_check(&mut state, &solved.pressure, dt, at_next)?;
         budget.wall_guard = phase(&state);
-        let (force, moment) = self.loads_on_tank(&state, dt, &at_next);
+        let (force, moment) = self.loads_on_tank(&state, dt, at_next);
         clock.lap(&mut profile.correction);
         Ok(SubstepResult {
             position: state.position,
@@ -209,23 +278,26 @@ impl Solver {
         })
     }
 
+    /// Radius of the neighbour lists: re plus the skin.
+    fn search_radius(&self) -> f64 {
+        self.lattice.re + self.settings.skin() * self.spacing
+    }
+
     /// The compressibility the pressure equation carries \[1/Pa\].
     fn compressibility(&self) -> f64 {
-        self.settings
-            .scheme
-            .effective_compressibility(self.scene.density)
+        self.settings.scheme.effective_compressibility(self.density)
     }
 
     /// Explicit prediction of the fluid's velocity (viscosity and gravity) at the start
     /// positions and of its positions; walls and dummies placed where the tank puts them at
     /// the sub-step's end.
-    fn predict(&self, list: &NeighbourList, dt: f64, at_next: &Placement<2>) -> Predicted {
+    fn predict(&self, list: &NeighbourList, dt: f64, at_next: &Placement<D>) -> Predicted<D> {
         let p = &self.particles;
         let (n_f, n) = (p.n_fluid, p.len());
-        let gravity = Vec2::new(0.0, -self.scene.gravity);
-        let nu = self.scene.viscosity;
-        let mass = self.particle_mass();
-        let (velocity, viscous): (Vec<Vec2>, Vec<f64>) = (0..n)
+        let gravity = down(self.gravity);
+        let nu = self.viscosity;
+        let mass = self.particle_mass;
+        let (velocity, viscous): (Vec<VecD<D>>, Vec<f64>) = (0..n)
             .into_par_iter()
             .map(|i| {
                 if i < n_f {
@@ -238,7 +310,7 @@ impl Solver {
                             &p.velocity,
                         ) * nu
                     } else {
-                        Vec2::zeros()
+                        VecD::<D>::zeros()
                     };
                     let u = p.velocity[i];
                     let viscous = (u + visc * dt).norm_squared() - u.norm_squared();
@@ -248,7 +320,7 @@ impl Solver {
                 }
             })
             .unzip();
-        let position: Vec<Vec2> = (0..n)
+        let position: Vec<VecD<D>> = (0..n)
             .into_par_iter()
             .map(|i| {
                 if i < n_f {
@@ -269,16 +341,16 @@ impl Solver {
     /// closer than [`scheme::collision::DISTANCE`] l0 that approach exchange an inelastic
     /// impulse, every pair read from the same state (deterministic). Returns the smallest fluid
     /// pair distance.
-    fn collision_guard(&self, list: &NeighbourList, state: &mut Predicted, dt: f64) -> f64 {
+    fn collision_guard(&self, list: &NeighbourList, state: &mut Predicted<D>, dt: f64) -> f64 {
         let n_f = self.particles.n_fluid;
-        let col_dist = scheme::collision::DISTANCE * self.spacing();
+        let col_dist = scheme::collision::DISTANCE * self.spacing;
         let e = scheme::collision::RESTITUTION;
         let (position, velocity) = (&state.position, &state.velocity);
-        let guard: Vec<(Vec2, f64)> = (0..n_f)
+        let guard: Vec<(VecD<D>, f64)> = (0..n_f)
             .into_par_iter()
             .map(|i| {
                 let (xi, ui) = (position[i], velocity[i]);
-                let mut du = Vec2::zeros();
+                let mut du = VecD::<D>::zeros();
                 let mut min_r = f64::INFINITY;
                 for &j in list.of(i) {
                     let j = j as usize;
@@ -313,10 +385,10 @@ impl Solver {
     /// (alpha / dt^2) p_old.
     fn pressure_equation(
         &self,
-        ops: &Operators,
+        ops: &Operators<D>,
         system: &PressureSystem,
         density_number: &[f64],
-        state: &Predicted,
+        state: &Predicted<D>,
         dt: f64,
     ) -> (Vec<f64>, Vec<f64>) {
         let p = &self.particles;
@@ -378,7 +450,7 @@ impl Solver {
         );
         let n_a = self.particles.n_active();
         let (solve, kept) = if multigrid {
-            let kept = self.ppe_multigrid.as_ref().filter(|m| !m.is_stale(n_a));
+            let kept = self.ppe_multigrid.filter(|m| !m.is_stale(n_a));
             let (solve, mg) =
                 FrozenMultigrid::solve_building_next(kept, system, rhs, &mut x, tolerance, max_it);
             (solve, Some(mg))
@@ -416,19 +488,19 @@ impl Solver {
     /// at or next to the surface do not. Empty when the scheme does not shift.
     fn shifts(
         &self,
-        ops: &Operators,
+        ops: &Operators<D>,
         list: &NeighbourList,
         surface: &[bool],
-        state: &Predicted,
+        state: &Predicted<D>,
         dt: f64,
-        at_next: &Placement<2>,
-    ) -> Vec<Vec2> {
+        at_next: &Placement<D>,
+    ) -> Vec<VecD<D>> {
         let opts = &self.settings.scheme;
         if opts.shifting <= 0.0 {
             return Vec::new();
         }
         let (n_f, n_a) = (self.particles.n_fluid, self.particles.n_active());
-        let (l0, n0) = (self.spacing(), self.lattice.n0);
+        let (l0, n0) = (self.spacing, self.lattice.n0);
         (0..n_f)
             .into_par_iter()
             .map(|i| {
@@ -438,9 +510,9 @@ impl Solver {
                         .iter()
                         .any(|&j| (j as usize) < n_a && surface[j as usize])
                 {
-                    return Vec2::zeros();
+                    return VecD::<D>::zeros();
                 }
-                let mut g = Vec2::zeros();
+                let mut g = VecD::<D>::zeros();
                 for (_, r_ij, r, w) in ops.pairs(i) {
                     g += r_ij * (w / (r * r));
                 }
@@ -450,7 +522,7 @@ impl Solver {
                 let u_rel = state.velocity[i] - at_next.velocity_at_inertial(state.position[i]);
                 let coef = (opts.shifting * l0 * u_rel.norm() * dt)
                     .min(scheme::SHIFTING_MAX_DIFFUSION * l0 * l0);
-                let d = g * (-(DIM as f64) / n0 * coef);
+                let d = g * (-(D as f64) / n0 * coef);
                 let cap = 0.1 * l0;
                 if d.norm() > cap {
                     d * (cap / d.norm())
@@ -465,12 +537,12 @@ impl Solver {
     /// With `density_follows_compression` a particle compressed by e = alpha p is denser by
     /// (1 + e) and the kernel-sum gradient reads (1 + kappa e) times the true one: both divided
     /// out.
-    fn correct(&self, ops: &Operators, pressure: &[f64], state: &mut Predicted, dt: f64) {
+    fn correct(&self, ops: &Operators<D>, pressure: &[f64], state: &mut Predicted<D>, dt: f64) {
         let n_f = self.particles.n_fluid;
         let compressed = self.settings.scheme.density_follows_compression;
         let (alpha, response) = (self.compressibility(), self.lattice.compression_response);
-        let density = self.scene.density;
-        let correction: Vec<Vec2> = (0..n_f)
+        let density = self.density;
+        let correction: Vec<VecD<D>> = (0..n_f)
             .into_par_iter()
             .map(|i| {
                 let scale = if compressed {
@@ -494,12 +566,12 @@ impl Solver {
         &self,
         options: scheme::PairCollision,
         list: &NeighbourList,
-        state: &mut Predicted,
+        state: &mut Predicted<D>,
         dt: f64,
     ) {
         let dv = pair_collision::velocity_changes(
             options,
-            self.spacing(),
+            self.spacing,
             list,
             &state.position,
             &state.velocity,
@@ -515,21 +587,26 @@ impl Solver {
     /// A shifted particle carries the velocity of the place it moved to, not of the place it
     /// left: u += (dr . grad) u, to first order (Lind et al. 2012, who correct every
     /// hydrodynamic variable after the shift; MPS gradient model).
-    fn carry_velocity_with_shift(&self, ops: &Operators, shift: &[Vec2], state: &mut Predicted) {
+    fn carry_velocity_with_shift(
+        &self,
+        ops: &Operators<D>,
+        shift: &[VecD<D>],
+        state: &mut Predicted<D>,
+    ) {
         let (n_f, n0) = (self.particles.n_fluid, self.lattice.n0);
         let velocity = &state.velocity;
-        let du: Vec<Vec2> = (0..n_f)
+        let du: Vec<VecD<D>> = (0..n_f)
             .into_par_iter()
             .map(|i| {
                 let d = shift[i];
-                if d == Vec2::zeros() {
+                if d == VecD::<D>::zeros() {
                     return d;
                 }
-                let mut acc = Vec2::zeros();
+                let mut acc = VecD::<D>::zeros();
                 for (j, r_ij, r, w) in ops.pairs(i) {
                     acc += (velocity[j] - velocity[i]) * (w / (r * r) * r_ij.dot(&d));
                 }
-                acc * (DIM as f64 / n0)
+                acc * (D as f64 / n0)
             })
             .collect();
         for (u, d) in state.velocity.iter_mut().zip(&du) {
@@ -545,20 +622,19 @@ impl Solver {
     /// it; the count is reported.
     fn guard_and_check(
         &self,
-        state: &mut Predicted,
+        state: &mut Predicted<D>,
         pressure: &[f64],
         dt: f64,
-        at_next: &Placement<2>,
+        at_next: &Placement<D>,
     ) -> Result<Health, SubstepFailure> {
         let p = &self.particles;
-        let sc = &self.scene;
-        let (n_f, l0) = (p.n_fluid, self.spacing());
+        let (n_f, l0) = (p.n_fluid, self.spacing);
         let t_next = self.time + dt;
         let e = scheme::collision::RESTITUTION;
-        let at_now = self.kinematics.placement(sc.pivot);
-        let (skin_move, l_half) = (0.5 * self.skin() * l0, 0.5 * l0);
-        let walls = (Vec2::new(sc.tank_length, sc.tank_height), skin_move);
-        let outline = self.outline.as_ref();
+        let at_now = &self.now;
+        let (skin_move, l_half) = (0.5 * self.settings.skin() * l0, 0.5 * l0);
+        let (bounds, outline) = (self.bounds, self.outline);
+        let walls = (bounds, skin_move);
         let checks: Vec<(f64, bool, f64, Option<SolverError>)> = state.position[..n_f]
             .par_iter_mut()
             .zip(state.velocity[..n_f].par_iter_mut())
@@ -573,25 +649,22 @@ impl Solver {
                         time: t_next,
                     })
                 };
-                if !(x.x.is_finite() && x.y.is_finite()) {
+                if !x.iter().all(|v| v.is_finite()) {
                     return (moved, contact, 0.0, non_finite("position"));
                 }
-                if !(u.x.is_finite() && u.y.is_finite()) {
+                if !u.iter().all(|v| v.is_finite()) {
                     return (moved, contact, 0.0, non_finite("velocity"));
                 }
                 if !pressure[i].is_finite() {
                     return (moved, contact, 0.0, non_finite("pressure"));
                 }
                 let q_new = at_next.to_tank(*x);
-                let outside = q_new.x < -l_half
-                    || q_new.x > sc.tank_length + l_half
-                    || q_new.y < -l_half
-                    || q_new.y > sc.tank_height + l_half
-                    || outline.is_some_and(|o| escaped(o, q_new, 3.0 * l_half));
+                let outside = (0..D).any(|a| q_new[a] < -l_half || q_new[a] > bounds[a] + l_half)
+                    || outline.is_some_and(|o| escaped(o, in_section(q_new), 3.0 * l_half));
                 let err = outside.then(|| SolverError::ParticleEscaped {
                     particle: p.id[i] as usize,
-                    tank_x: q_new.x,
-                    tank_z: q_new.y,
+                    tank_x: q_new[0],
+                    tank_z: q_new[D - 1],
                     time: t_next,
                 });
                 let u_rel = (*u - at_next.velocity_at_inertial(*x)).norm();
@@ -627,20 +700,26 @@ impl Solver {
     /// the fluid's momentum balance: the tank and gravity are the only external forces on the
     /// fluid, so F_tank = -sum m (du/dt - g). Exact in the mean whatever the pressure noise
     /// (Newton's third law), unlike a pressure integral.
-    fn loads_on_tank(&self, state: &Predicted, dt: f64, at_next: &Placement<2>) -> (Vec2, f64) {
+    fn loads_on_tank(
+        &self,
+        state: &Predicted<D>,
+        dt: f64,
+        at_next: &Placement<D>,
+    ) -> (VecD<D>, MatD<D>) {
         let p = &self.particles;
-        let gravity = Vec2::new(0.0, -self.scene.gravity);
-        let mass = self.particle_mass();
+        let gravity = down(self.gravity);
+        let mass = self.particle_mass;
         let centre = at_next.origin + at_next.pivot;
         let (f, m) = (0..p.n_fluid)
             .map(|i| {
                 let fi = ((state.velocity[i] - p.velocity[i]) / dt - gravity) * mass;
                 (fi, moment_bivector(state.position[i] - centre, fi))
             })
-            .fold((Vec2::zeros(), MatD::<2>::zeros()), |(fa, ma), (fi, mi)| {
-                (fa + fi, ma + mi)
-            });
-        (-f, -m[(1, 0)])
+            .fold(
+                (VecD::<D>::zeros(), MatD::<D>::zeros()),
+                |(fa, ma), (fi, mi)| (fa + fi, ma + mi),
+            );
+        (-f, -m)
     }
 }
 
@@ -752,5 +831,119 @@ mod tests {
         let rel = at.rotate_to_tank(u - at.velocity_of(on_wall));
         let reflected = VecD::<3>::new(0.1, -e * 1.5, e * 0.8);
         assert!((rel - reflected).norm() < 1e-12, "{rel:?}");
+    }
+
+    /// A 3D box at rest, run sub-step by sub-step from the hydrostatic start: the wall layer's
+    /// pressure on each of the five wetted faces, row by row up to half the depth, against the
+    /// compressible liquid's rho g (h - z) at the wall surface (on the floor, extrapolated through
+    /// the half spacing behind it), and the force on the tank against the fluid's weight.
+    #[test]
+    fn in_3d_a_box_at_rest_holds_the_hydrostatic_pressure_on_every_face_and_weighs_its_fluid() {
+        use crate::mps::kernel::LatticeConstants;
+        use crate::mps::prism;
+        use crate::mps::scene::ParticleScene;
+        use std::collections::BTreeMap;
+        let tank = crate::tank::SceneConfig {
+            tank_length: 0.2,
+            tank_breadth: 0.1,
+            tank_height: 0.25,
+            fluid_depth: 0.15,
+            ..Default::default()
+        };
+        let settings = SolverSettings {
+            spacing: 0.01,
+            threads: 2,
+            ..Default::default()
+        };
+        let lay = ParticleScene::new(&tank, settings.spacing).layout();
+        let outline = tank
+            .geometry
+            .outline(tank.tank_length, tank.tank_height)
+            .unwrap();
+        let mut particles = prism::build(&tank, &outline, &lay);
+        let (rho, g, h, l0) = (tank.density, tank.gravity, tank.fluid_depth, lay.l0);
+        let (n_f, n_a) = (particles.n_fluid, particles.n_active());
+        let top = h - 0.5 * lay.dz;
+        for i in 0..n_a {
+            let z = if i < n_f {
+                particles.position[i].z
+            } else {
+                particles.home(i).z
+            };
+            particles.pressure[i] = (rho * g * (top - z)).max(0.0);
+        }
+        let lattice = LatticeConstants::for_lattice(3, l0, settings.scheme.kernel_radius);
+        let at_rest = SixDofKinematics::AT_REST.placement(VecD::<3>::new(0.1, 0.05, 0.0));
+        let mass = rho * l0 * l0 * l0;
+        let weight = mass * n_f as f64 * g;
+        // Per (face, row of the wall lattice): the pressure summed over sub-steps and particles.
+        let mut faces: BTreeMap<(u32, i64), (f64, usize)> = BTreeMap::new();
+        let (mut multigrid, mut time, dt, mut fz) = (None, 0.0, 2.5e-3, Vec::new());
+        while time < 0.6 - 1e-9 {
+            let context = StepContext {
+                settings: &settings,
+                lattice,
+                particles: &particles,
+                ppe_multigrid: multigrid.as_ref(),
+                time,
+                now: at_rest,
+                spacing: l0,
+                particle_mass: mass,
+                density: rho,
+                viscosity: tank.viscosity,
+                gravity: g,
+                bounds: VecD::<3>::new(tank.tank_length, tank.tank_breadth, tank.tank_height),
+                outline: None,
+            };
+            let Ok(step) = context.substep(dt, &at_rest) else {
+                panic!("sub-step at {time} s failed");
+            };
+            particles.position = step.position;
+            particles.velocity = step.velocity;
+            particles.pressure = step.pressure;
+            multigrid = step.ppe_multigrid;
+            time += dt;
+            if time > 0.3 {
+                fz.push(step.force.z);
+                for i in n_f..n_a {
+                    let patch = particles.wall_patch[i - n_f];
+                    let z = particles.home(i).z;
+                    if patch.length > 0.0 && z < 0.5 * h {
+                        let row = (z / lay.dz).floor() as i64;
+                        let sum = faces.entry((patch.edge, row)).or_default();
+                        *sum = (sum.0 + particles.pressure[i], sum.1 + 1);
+                    }
+                }
+            }
+        }
+        let alpha = settings.scheme.effective_compressibility(rho);
+        let hydrostatic = |z: f64| rho * g * (h - z - alpha * rho * g * (h * z - 0.5 * z * z));
+        let mut wetted = std::collections::BTreeSet::new();
+        for ((face, row), (sum, n)) in faces {
+            let z = (row as f64 + 0.5) * lay.dz;
+            let (got, exact) = if row < 0 {
+                (sum / n as f64 - rho * g * lay.dz * 0.5, hydrostatic(0.0))
+            } else {
+                (sum / n as f64, hydrostatic(z))
+            };
+            let err = (got - exact) / exact;
+            println!(
+                "face {face} at z {z:+.3} m: {got:.1} Pa vs {exact:.1} Pa ({:+.2} %)",
+                100.0 * err
+            );
+            assert!(err.abs() < 0.03, "face {face}, z {z}: {got} vs {exact}");
+            wetted.insert(face);
+        }
+        assert_eq!(
+            wetted.len(),
+            5,
+            "the floor, two side walls and two end walls"
+        );
+        let mean_fz = fz.iter().sum::<f64>() / fz.len() as f64;
+        println!("force z {mean_fz:.3} N vs weight {weight:.3} N");
+        assert!(
+            (mean_fz + weight).abs() < 0.01 * weight,
+            "{mean_fz} vs {weight}"
+        );
     }
 }
