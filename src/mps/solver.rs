@@ -15,12 +15,11 @@ use super::particles::{self, Particles};
 use super::pressure::pcg::Preconditioner;
 use super::pressure::reuse::FrozenMultigrid;
 use super::scene::{ParticleLayout, ParticleScene, SceneConfig, SceneError};
-use super::scheme::{self, Relaxation, SchemeOptions, SourceModel};
+use super::scheme::{self, Relaxation, SchemeOptions};
 use super::sensor::Sensor;
 use super::step::SubstepFailure;
 use super::{DIM, Vec2};
 use crate::tank::{CarriedFluid, Outline};
-use rayon::prelude::*;
 use std::sync::{Arc, Mutex};
 
 /// Numerical settings, separate from the physical scene.
@@ -173,11 +172,6 @@ pub struct Solver {
 /// Sub-steps between two re-sorts of the fluid particles by cell. Sorting costs about one pair
 /// loop; in between, particles drift a few spacings at most, so the order stays local.
 const SORT_INTERVAL: u64 = 20;
-
-/// The smallest accepted sub-step over the sub-step at rest (see `Solver::min_dt`). In the
-/// default scene a 20 m jump of the tank within 20 ms (peak acceleration 3e4 g) still runs, in
-/// 2300 sub-steps; a 50 m one is refused.
-const MIN_DT_FRACTION: f64 = 1e-3;
 
 impl Solver {
     /// Builds the scene at rest at t = 0 with hydrostatic initial pressure.
@@ -529,53 +523,23 @@ impl Solver {
     }
 
     /// Sub-step limit: the Courant number (velocity relative to the tank), the acceleration
-    /// limit (scaled by the Courant number against its reference value), viscosity, the
-    /// compression limit of density-source schemes, and max_dt.
+    /// limit (gravity, the tank's acceleration and its angular acceleration times its length,
+    /// scaled by the Courant number against its reference value), viscosity, the compression
+    /// limit of density-source schemes, and max_dt.
     pub fn stable_dt(&self) -> f64 {
-        let a = &self.kinematics.acceleration;
-        let accel = self.scene.gravity + a.x.hypot(a.z) + a.theta.abs() * self.scene.tank_length;
-        self.dt_limit(self.max_relative_speed(), accel)
+        self.step_context().stable_dt()
     }
 
-    /// The smallest sub-step an advance accepts: `MIN_DT_FRACTION` of the scene's sub-step at
-    /// rest. Below it the motion or the flow asks for absurd rates (the acceleration limit alone
-    /// gets there at a million g; a violent yank sooner, through the speeds it causes), and
-    /// grinding through millions of sub-steps would hang the caller.
+    /// The smallest sub-step an advance accepts: a thousandth of the scene's sub-step at rest.
+    /// Below it the motion or the flow asks for absurd rates, and grinding through millions of
+    /// sub-steps would hang the caller.
     pub fn min_dt(&self) -> f64 {
-        MIN_DT_FRACTION * self.dt_limit(0.0, self.scene.gravity)
-    }
-
-    /// The sub-step limits for a largest relative fluid speed and an acceleration.
-    fn dt_limit(&self, speed: f64, accel: f64) -> f64 {
-        let l0 = self.spacing();
-        let u = speed.max((self.scene.gravity * l0).sqrt());
-        let mut dt = self.settings.courant * l0 / u;
-        if self.scene.viscosity > 0.0 {
-            dt = dt.min(0.2 * l0 * l0 / self.scene.viscosity);
-        }
-        // The bulk compresses by g dt^2 / (share l0) before its pressure holds it: with a share
-        // dt / tau that is g dt tau / l0.
-        if let SourceModel::Density { relaxation } = self.settings.scheme.source {
-            let limit = scheme::MAX_COMPRESSION * l0 / self.scene.gravity;
-            dt = dt.min(match relaxation {
-                Relaxation::PerSubStep(share) => (limit * share).sqrt(),
-                Relaxation::TimeConstant(tau) => limit / tau,
-            });
-        }
-        let scale = self.settings.courant / scheme::REFERENCE_COURANT;
-        dt = dt.min(scale * scheme::ACCELERATION_DT * (l0 / accel).sqrt());
-        dt.min(self.settings.max_dt)
+        self.step_context().min_dt()
     }
 
     /// Largest fluid speed relative to the tank material point at the particle.
     pub fn max_relative_speed(&self) -> f64 {
-        let p = &self.particles;
-        let (kin, pivot) = (&self.kinematics, self.scene.pivot);
-        p.position[..p.n_fluid]
-            .par_iter()
-            .zip(&p.velocity[..p.n_fluid])
-            .map(|(x, u)| (u - kin.velocity_at_inertial(*x, pivot)).norm())
-            .reduce(|| 0.0, f64::max)
+        self.step_context().max_relative_speed()
     }
 
     /// Stores the fluid particles in cell order (the neighbour search's cells): neighbours in

@@ -26,7 +26,7 @@ use super::particles::Particles;
 use super::pressure::pcg::{self, Preconditioner};
 use super::pressure::reuse::FrozenMultigrid;
 use super::pressure::{self, NOT_UNKNOWN, PressureSystem};
-use super::scheme::{self, SourceModel};
+use super::scheme::{self, Relaxation, SourceModel};
 use super::solver::{Solver, SolverSettings, StepProfile};
 use crate::tank::Outline;
 use crate::tank::placement::{MatD, Placement, VecD, moment_bivector};
@@ -119,7 +119,7 @@ impl Solver {
     }
 
     /// What a sub-step of this solver reads.
-    fn step_context(&self) -> StepContext<'_, 2> {
+    pub(super) fn step_context(&self) -> StepContext<'_, 2> {
         let sc = &self.scene;
         StepContext {
             settings: &self.settings,
@@ -161,6 +161,23 @@ pub(super) struct StepContext<'a, const D: usize> {
     pub outline: Option<&'a Outline>,
 }
 
+/// The Euclidean length of a vector's components, by `hypot` (no overflow; in 2D the same
+/// bits as `x.hypot(z)`).
+fn magnitude<'v>(components: impl Iterator<Item = &'v f64>) -> f64 {
+    components.fold(0.0, |m, c| m.hypot(*c))
+}
+
+/// The entries below the diagonal of a skew matrix: the 2D rate, or the 3D axial vector's
+/// components (up to sign).
+fn strictly_lower<const D: usize>(m: &MatD<D>) -> impl Iterator<Item = &f64> {
+    (0..D).flat_map(move |j| (j + 1..D).map(move |i| &m[(i, j)]))
+}
+
+/// The smallest accepted sub-step over the sub-step at rest (see `StepContext::min_dt`). In the
+/// default scene a 20 m jump of the tank within 20 ms (peak acceleration 3e4 g) still runs, in
+/// 2300 sub-steps; a 50 m one is refused.
+const MIN_DT_FRACTION: f64 = 1e-3;
+
 /// Gravity, along -z (the last axis).
 fn down<const D: usize>(g: f64) -> VecD<D> {
     let mut v = VecD::<D>::zeros();
@@ -174,6 +191,54 @@ fn in_section<const D: usize>(q: VecD<D>) -> Vec2 {
 }
 
 impl<const D: usize> StepContext<'_, D> {
+    /// Sub-step limit (`Solver::stable_dt`), the accelerations read from the placement.
+    pub fn stable_dt(&self) -> f64 {
+        let at = &self.now;
+        let accel = self.gravity
+            + magnitude(at.acceleration.iter())
+            + magnitude(strictly_lower(&at.spin_rate)) * self.bounds[0];
+        self.dt_limit(self.max_relative_speed(), accel)
+    }
+
+    /// The smallest sub-step an advance accepts: `MIN_DT_FRACTION` of the scene's sub-step at
+    /// rest (the acceleration limit alone gets there at a million g; a violent yank sooner,
+    /// through the speeds it causes).
+    pub fn min_dt(&self) -> f64 {
+        MIN_DT_FRACTION * self.dt_limit(0.0, self.gravity)
+    }
+
+    /// The sub-step limits for a largest relative fluid speed and an acceleration.
+    fn dt_limit(&self, speed: f64, accel: f64) -> f64 {
+        let l0 = self.spacing;
+        let u = speed.max((self.gravity * l0).sqrt());
+        let mut dt = self.settings.courant * l0 / u;
+        if self.viscosity > 0.0 {
+            dt = dt.min(0.2 * l0 * l0 / self.viscosity);
+        }
+        // The bulk compresses by g dt^2 / (share l0) before its pressure holds it: with a share
+        // dt / tau that is g dt tau / l0.
+        if let SourceModel::Density { relaxation } = self.settings.scheme.source {
+            let limit = scheme::MAX_COMPRESSION * l0 / self.gravity;
+            dt = dt.min(match relaxation {
+                Relaxation::PerSubStep(share) => (limit * share).sqrt(),
+                Relaxation::TimeConstant(tau) => limit / tau,
+            });
+        }
+        let scale = self.settings.courant / scheme::REFERENCE_COURANT;
+        dt = dt.min(scale * scheme::ACCELERATION_DT * (l0 / accel).sqrt());
+        dt.min(self.settings.max_dt)
+    }
+
+    /// Largest fluid speed relative to the tank material point at the particle.
+    pub fn max_relative_speed(&self) -> f64 {
+        let p = self.particles;
+        p.position[..p.n_fluid]
+            .par_iter()
+            .zip(&p.velocity[..p.n_fluid])
+            .map(|(x, u)| (u - self.now.velocity_at_inertial(*x)).norm())
+            .reduce(|| 0.0, f64::max)
+    }
+
     /// One sub-step of `dt` with the tank where `at_next` puts it at its end.
     pub(super) fn substep(
         &self,
@@ -833,7 +898,8 @@ mod tests {
         assert!((rel - reflected).norm() < 1e-12, "{rel:?}");
     }
 
-    /// A 3D box at rest, run sub-step by sub-step from the hydrostatic start: the wall layer's
+    /// A 3D box at rest, run sub-step by sub-step (at the stable sub-step) from the hydrostatic
+    /// start: the wall layer's
     /// pressure on each of the five wetted faces, row by row up to half the depth, against the
     /// compressible liquid's rho g (h - z) at the wall surface (on the floor, extrapolated through
     /// the half spacing behind it), and the force on the tank against the fluid's weight.
@@ -878,7 +944,7 @@ mod tests {
         let weight = mass * n_f as f64 * g;
         // Per (face, row of the wall lattice): the pressure summed over sub-steps and particles.
         let mut faces: BTreeMap<(u32, i64), (f64, usize)> = BTreeMap::new();
-        let (mut multigrid, mut time, dt, mut fz) = (None, 0.0, 2.5e-3, Vec::new());
+        let (mut multigrid, mut time, mut fz) = (None, 0.0, Vec::new());
         while time < 0.6 - 1e-9 {
             let context = StepContext {
                 settings: &settings,
@@ -895,6 +961,7 @@ mod tests {
                 bounds: VecD::<3>::new(tank.tank_length, tank.tank_breadth, tank.tank_height),
                 outline: None,
             };
+            let dt = context.stable_dt().min(0.6 - time);
             let Ok(step) = context.substep(dt, &at_rest) else {
                 panic!("sub-step at {time} s failed");
             };
@@ -940,7 +1007,10 @@ mod tests {
             "the floor, two side walls and two end walls"
         );
         let mean_fz = fz.iter().sum::<f64>() / fz.len() as f64;
-        println!("force z {mean_fz:.3} N vs weight {weight:.3} N");
+        println!(
+            "force z {mean_fz:.3} N vs weight {weight:.3} N, {} sub-steps averaged",
+            fz.len()
+        );
         assert!(
             (mean_fz + weight).abs() < 0.01 * weight,
             "{mean_fz} vs {weight}"
