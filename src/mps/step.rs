@@ -822,7 +822,7 @@ pub(super) fn keep_inside<const D: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::mps::kinematics::{TankKinematics, TankPose};
+    use crate::mps::kinematics::{Harmonic, TankKinematics, TankMotion, TankPose};
     use crate::tank::six_dof::{SixDofKinematics, SixDofPose};
 
     #[test]
@@ -1044,23 +1044,6 @@ mod tests {
         );
     }
 
-    /// Each coordinate amplitude * sin(omega t), switched on over `ramp` seconds.
-    fn six_dof_harmonic(amplitude: [f64; 6], omega: f64, ramp: f64, t: f64) -> SixDofKinematics {
-        let (e, de, dde) = crate::tank::kinematics::smooth_ramp(t, ramp);
-        let (s, c) = (omega * t).sin_cos();
-        let f = [
-            e * s,
-            de * s + e * omega * c,
-            dde * s + 2.0 * de * omega * c - e * omega * omega * s,
-        ];
-        let pose = |k: usize| SixDofPose::new(amplitude.map(|a| a * f[k]));
-        SixDofKinematics {
-            pose: pose(0),
-            velocity: pose(1),
-            acceleration: pose(2),
-        }
-    }
-
     /// A square tank yawing about its vertical centre line: by its symmetry the liquid's centre
     /// of mass stays on the axis, so the tank feels no horizontal force; averaged over 50 ms
     /// (a co-simulation step) it stays within 1 % of the weight.
@@ -1076,14 +1059,12 @@ mod tests {
         let spacing = 0.02;
         let weight =
             tank.density * tank.tank_length * tank.tank_breadth * tank.fluid_depth * tank.gravity;
-        let yaw = |t| {
-            six_dof_harmonic(
-                [0.0, 0.0, 0.0, 0.0, 0.0, 0.3],
-                2.0 * std::f64::consts::PI,
-                0.5,
-                t,
-            )
+        let yaw = Harmonic {
+            amplitude: SixDofPose::new([0.0, 0.0, 0.0, 0.0, 0.0, 0.3]),
+            omega: 2.0 * std::f64::consts::PI,
+            ramp: 0.5,
         };
+        let yaw = |t| yaw.kinematics(t);
         let (window, end): (f64, f64) = (0.05, 1.5);
         let mut windows = vec![(VecD::<3>::zeros(), 0.0); (end / window).round() as usize];
         let mut largest_yaw_moment = 0.0f64;

@@ -6,6 +6,7 @@
 //! +z. Wall particles are always placed from this transform (never integrated).
 
 use super::Vec2;
+use super::six_dof::{SixDofKinematics, SixDofPose};
 
 /// Generalised coordinates of the tank (or their first or second time derivatives).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -109,25 +110,22 @@ impl TankKinematics {
     }
 }
 
-/// A prescribed tank motion: kinematics at any time. Implementations must be exact (analytic or
-/// polynomial), so that walls move smoothly within a step.
-pub trait TankMotion: Sync {
-    fn kinematics(&self, t: f64) -> TankKinematics;
+/// A prescribed tank motion: kinematics at any time, in the plane (`TankKinematics`, the
+/// default) or in six degrees of freedom (`SixDofKinematics`). Implementations must be exact
+/// (analytic or polynomial), so that walls move smoothly within a step.
+pub trait TankMotion<K = TankKinematics>: Sync {
+    fn kinematics(&self, t: f64) -> K;
 
     /// The kinematics at the start, the middle and the end of `[t0, t1]`, what a step of the
     /// linear model samples; a motion may give them more cheaply than three `kinematics` calls.
-    fn start_middle_end(&self, t0: f64, t1: f64) -> [TankKinematics; 3] {
+    fn start_middle_end(&self, t0: f64, t1: f64) -> [K; 3] {
         sampled_start_middle_end(self, t0, t1)
     }
 }
 
 /// `TankMotion::start_middle_end` by three `kinematics` calls: the default, and what a motion
 /// that answers some intervals more cheaply falls back to for the others.
-fn sampled_start_middle_end<M: TankMotion + ?Sized>(
-    motion: &M,
-    t0: f64,
-    t1: f64,
-) -> [TankKinematics; 3] {
+fn sampled_start_middle_end<K, M: TankMotion<K> + ?Sized>(motion: &M, t0: f64, t1: f64) -> [K; 3] {
     [
         motion.kinematics(t0),
         motion.kinematics(0.5 * (t0 + t1)),
@@ -145,24 +143,66 @@ impl TankMotion for AtRest {
     }
 }
 
+impl TankMotion<SixDofKinematics> for AtRest {
+    fn kinematics(&self, _t: f64) -> SixDofKinematics {
+        SixDofKinematics::AT_REST
+    }
+}
+
 /// Any closure `t -> kinematics` is a motion.
-impl<F: Fn(f64) -> TankKinematics + Sync> TankMotion for F {
-    fn kinematics(&self, t: f64) -> TankKinematics {
+impl<K, F: Fn(f64) -> K + Sync> TankMotion<K> for F {
+    fn kinematics(&self, t: f64) -> K {
         self(t)
     }
 }
 
-/// A harmonic motion of one degree of freedom, amplitude * sin(omega t), switched on smoothly
-/// over `ramp` seconds (a half-cosine ramp) so that the walls do not jerk at t = 0.
+/// Generalised coordinates that scale (a pose, or its rates), and the kinematics they make.
+pub trait Coordinates: Copy + Sync {
+    type Kinematics;
+    fn scaled(&self, k: f64) -> Self;
+    fn with_rates(self, velocity: Self, acceleration: Self) -> Self::Kinematics;
+}
+
+impl Coordinates for TankPose {
+    type Kinematics = TankKinematics;
+    fn scaled(&self, k: f64) -> Self {
+        TankPose::new(self.x * k, self.z * k, self.theta * k)
+    }
+    fn with_rates(self, velocity: Self, acceleration: Self) -> TankKinematics {
+        TankKinematics {
+            pose: self,
+            velocity,
+            acceleration,
+        }
+    }
+}
+
+impl Coordinates for SixDofPose {
+    type Kinematics = SixDofKinematics;
+    fn scaled(&self, k: f64) -> Self {
+        SixDofPose::new(self.coordinates().map(|c| c * k))
+    }
+    fn with_rates(self, velocity: Self, acceleration: Self) -> SixDofKinematics {
+        SixDofKinematics {
+            pose: self,
+            velocity,
+            acceleration,
+        }
+    }
+}
+
+/// A harmonic motion, amplitude * sin(omega t) in every coordinate at once (a plane pose by
+/// default, or six degrees of freedom), switched on smoothly over `ramp` seconds (a half-cosine
+/// ramp) so that the walls do not jerk at t = 0.
 #[derive(Clone, Copy, Debug)]
-pub struct Harmonic {
-    pub amplitude: TankPose,
+pub struct Harmonic<P = TankPose> {
+    pub amplitude: P,
     pub omega: f64,
     pub ramp: f64,
 }
 
-impl TankMotion for Harmonic {
-    fn kinematics(&self, t: f64) -> TankKinematics {
+impl<P: Coordinates> TankMotion<P::Kinematics> for Harmonic<P> {
+    fn kinematics(&self, t: f64) -> P::Kinematics {
         let (s, c) = (self.omega * t).sin_cos();
         let w = self.omega;
         // Envelope e(t) and its derivatives.
@@ -170,12 +210,8 @@ impl TankMotion for Harmonic {
         let f = e * s;
         let df = de * s + e * w * c;
         let ddf = dde * s + 2.0 * de * w * c - e * w * w * s;
-        let scale = |a: &TankPose, k: f64| TankPose::new(a.x * k, a.z * k, a.theta * k);
-        TankKinematics {
-            pose: scale(&self.amplitude, f),
-            velocity: scale(&self.amplitude, df),
-            acceleration: scale(&self.amplitude, ddf),
-        }
+        let a = &self.amplitude;
+        a.scaled(f).with_rates(a.scaled(df), a.scaled(ddf))
     }
 }
 
@@ -347,6 +383,28 @@ mod tests {
             let da = (b.velocity.theta - a.velocity.theta) / (2.0 * h);
             assert!((dv - k.velocity.theta).abs() < 1e-6);
             assert!((da - k.acceleration.theta).abs() < 1e-5);
+        }
+    }
+
+    #[test]
+    fn a_six_dof_harmonic_moves_every_coordinate_with_consistent_rates() {
+        let m = Harmonic {
+            amplitude: SixDofPose::new([0.05, -0.02, 0.01, 0.1, -0.2, 0.3]),
+            omega: 3.0,
+            ramp: 1.0,
+        };
+        let h = 1e-5;
+        for t in [0.2, 0.7, 1.5] {
+            let (a, b, k) = (m.kinematics(t - h), m.kinematics(t + h), m.kinematics(t));
+            let rate = |p: &SixDofPose, q: &SixDofPose| {
+                let (p, q) = (p.coordinates(), q.coordinates());
+                std::array::from_fn::<f64, 6, _>(|c| (q[c] - p[c]) / (2.0 * h))
+            };
+            let (dv, da) = (rate(&a.pose, &b.pose), rate(&a.velocity, &b.velocity));
+            for c in 0..6 {
+                assert!((dv[c] - k.velocity.coordinates()[c]).abs() < 1e-6);
+                assert!((da[c] - k.acceleration.coordinates()[c]).abs() < 1e-5);
+            }
         }
     }
 
