@@ -211,20 +211,7 @@ impl Solver {
         // Hydrostatic start: the first solve then only corrects, and outputs at t = 0 make sense.
         let top = scene.fluid_depth - 0.5 * layout.dz;
         let rho_g = scene.density * scene.gravity;
-        for i in 0..particles.n_active() {
-            let q = if i < particles.n_fluid {
-                particles.position[i]
-            } else {
-                particles.home(i)
-            };
-            let column =
-                i < particles.n_fluid || scene.column_length <= 0.0 || q.x < scene.column_length;
-            particles.pressure[i] = if column {
-                (rho_g * (top - q.y)).max(0.0)
-            } else {
-                0.0
-            };
-        }
+        hydrostatic_start(&mut particles, &scene, top);
         // ... in a column compressed as a compressible liquid under that pressure is (the
         // pressure is the lattice's: the mass above a particle does not change), so that
         // the start is the scheme's equilibrium: from the lattice, the column would fall by
@@ -546,7 +533,10 @@ impl Solver {
     /// space become neighbours in memory, for every pair loop and the pressure matrix.
     fn sort_fluid_by_cell(&mut self) {
         let n_f = self.particles.n_fluid;
-        let order = neighbours::cell_order(&self.particles.position[..n_f], self.search_radius());
+        let order = neighbours::cell_order(
+            &self.particles.position[..n_f],
+            self.step_context().search_radius(),
+        );
         if order.iter().enumerate().all(|(k, &o)| k == o as usize) {
             return;
         }
@@ -567,16 +557,6 @@ impl Solver {
         }
     }
 
-    /// Neighbour-list skin over l0 ([`SolverSettings::skin`]).
-    pub(super) fn skin(&self) -> f64 {
-        self.settings.skin()
-    }
-
-    /// Radius of the neighbour lists (and side of the search cells): re plus the skin.
-    pub(super) fn search_radius(&self) -> f64 {
-        self.lattice.re + self.skin() * self.spacing()
-    }
-
     /// Current gauge pressure of each sensor at the wall surface \[Pa\] (see [`Sensor`]).
     pub fn sensor_pressures(&self) -> Vec<f64> {
         let sc = &self.scene;
@@ -592,6 +572,31 @@ impl Solver {
                 )
             })
             .collect()
+    }
+}
+
+/// The hydrostatic start's pressures, in 2D or 3D (z the last axis): rho g (top - z) at every
+/// fluid particle and at every wall-layer particle within the dam-break column, `top` the
+/// height of the fill's top row.
+pub(super) fn hydrostatic_start<const D: usize>(
+    particles: &mut Particles<D>,
+    scene: &SceneConfig,
+    top: f64,
+) {
+    let rho_g = scene.density * scene.gravity;
+    for i in 0..particles.n_active() {
+        let q = if i < particles.n_fluid {
+            particles.position[i]
+        } else {
+            particles.home(i)
+        };
+        let column =
+            i < particles.n_fluid || scene.column_length <= 0.0 || q[0] < scene.column_length;
+        particles.pressure[i] = if column {
+            (rho_g * (top - q[D - 1])).max(0.0)
+        } else {
+            0.0
+        };
     }
 }
 

@@ -343,8 +343,8 @@ impl<const D: usize> StepContext<'_, D> {
         })
     }
 
-    /// Radius of the neighbour lists: re plus the skin.
-    fn search_radius(&self) -> f64 {
+    /// Radius of the neighbour lists (and side of the search cells): re plus the skin.
+    pub(super) fn search_radius(&self) -> f64 {
         self.lattice.re + self.settings.skin() * self.spacing
     }
 
@@ -908,14 +908,7 @@ mod tests {
             .unwrap();
         let mut particles = crate::mps::prism::build(tank, &outline, &lay);
         let top = tank.fluid_depth - 0.5 * lay.dz;
-        for i in 0..particles.n_active() {
-            let z = if i < particles.n_fluid {
-                particles.position[i].z
-            } else {
-                particles.home(i).z
-            };
-            particles.pressure[i] = (tank.density * tank.gravity * (top - z)).max(0.0);
-        }
+        crate::mps::solver::hydrostatic_start(&mut particles, tank, top);
         (particles, lay.dz)
     }
 

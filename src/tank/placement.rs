@@ -79,22 +79,11 @@ impl<const D: usize> Placement<D> {
     pub fn velocity_at_inertial(&self, p: VecD<D>) -> VecD<D> {
         self.velocity_of(self.to_tank(p))
     }
-
-    pub fn is_finite(&self) -> bool {
-        let finite = |s: &[f64]| s.iter().all(|v| v.is_finite());
-        finite(self.origin.as_slice())
-            && finite(self.pivot.as_slice())
-            && finite(self.rotation.as_slice())
-            && finite(self.velocity.as_slice())
-            && finite(self.acceleration.as_slice())
-            && finite(self.spin.as_slice())
-            && finite(self.spin_rate.as_slice())
-    }
 }
 
 /// The moment of force `f` acting at lever arm `arm` as the skew matrix f arm^T - arm f^T, laid
 /// out as the spin is: in 2D its (1, 0) entry is the moment turning +x toward +z, in 3D its axial
-/// vector is arm x f ([`moment_vector`]).
+/// vector is arm x f.
 #[inline]
 pub fn moment_bivector<const D: usize>(arm: VecD<D>, f: VecD<D>) -> MatD<D> {
     f * arm.transpose() - arm * f.transpose()
@@ -110,12 +99,6 @@ pub fn axial(m: &MatD<3>) -> VecD<3> {
 #[inline]
 pub fn skew(w: VecD<3>) -> MatD<3> {
     MatD::<3>::new(0.0, -w.z, w.y, w.z, 0.0, -w.x, -w.y, w.x, 0.0)
-}
-
-/// arm x f of a force f at lever arm `arm`.
-#[inline]
-pub fn moment_vector(arm: VecD<3>, f: VecD<3>) -> VecD<3> {
-    arm.cross(&f)
 }
 
 impl TankKinematics {
@@ -174,7 +157,7 @@ mod tests {
             VecD::<3>::new(3.0, 5.0, -1.0),
         );
         let m = moment_bivector(arm, f);
-        assert!((axial(&m) - moment_vector(arm, f)).norm() < 1e-14);
+        assert!((axial(&m) - arm.cross(&f)).norm() < 1e-14);
         let w = VecD::<3>::new(0.2, -1.1, 0.6);
         assert!((skew(w) * arm - w.cross(&arm)).norm() < 1e-15);
         assert_eq!(axial(&skew(w)), w);
