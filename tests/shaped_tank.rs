@@ -230,7 +230,7 @@ fn an_octagonal_section_rolled_to_five_degrees_carries_the_hydrostatic_moment() 
         let t = step as f64 * 0.01;
         let r = s.advance_to(t, &motion).expect("runs").clone();
         if t > 3.0 {
-            moment.push(r.moment);
+            moment.push(r.planar_moment());
         }
     }
     let got = mean(&moment);

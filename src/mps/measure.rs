@@ -4,6 +4,7 @@
 use super::Vec2;
 use super::solver::Solver;
 use crate::tank::Outline;
+use crate::tank::placement::{Kinematics, down, from_section, in_section};
 
 /// One snapshot of everything measurable.
 #[derive(Clone, Debug, PartialEq)]
@@ -34,7 +35,7 @@ impl Solver {
             time: self.time,
             sensor_pressure: self.sensor_pressures(),
             force: self.last.force,
-            moment: self.last.moment,
+            moment: self.last.planar_moment(),
             pressure_force,
             gauge_elevation: self.gauge_elevations(),
             fluid_inside: self.fluid_inside(),
@@ -60,43 +61,6 @@ impl Solver {
             m += arm.x * fi.y - arm.y * fi.x;
         }
         (f, m)
-    }
-
-    /// The fluid's load on each internal (baffle or obstacle), as [x, z, moment]: the force
-    /// in the tank frame \[N\] and its moment about the pivot [N m]. The pressure of each of
-    /// its wall-layer particles is carried to the surface in front of it, as a sensor carries
-    /// it (dp/dn = rho (g - a_wall) . n, on the wetted particles), and acts on the particle's
-    /// share of the face.
-    pub fn internal_loads(&self) -> Vec<[f64; 3]> {
-        let n = self.scene.geometry.internals.len();
-        let mut loads = vec![[0.0; 3]; n];
-        // Called every sub-step: a section without internals has nothing to sum.
-        let (Some(outline), true) = (&self.outline, n > 0) else {
-            return loads;
-        };
-        let p = &self.particles;
-        let (sc, kin) = (&self.scene, &self.kinematics);
-        let g = Vec2::new(0.0, -sc.gravity);
-        for i in p.n_fluid..p.n_active() {
-            let patch = p.wall_patch[i - p.n_fluid];
-            let Some(edge) = outline.edges.get(patch.edge as usize) else {
-                continue;
-            };
-            if edge.body == 0 || p.pressure[i] <= 0.0 {
-                continue;
-            }
-            let surface = p.home(i) - edge.normal * patch.depth;
-            let g_rel = kin.rotate_to_tank(g - kin.acceleration_of(surface, sc.pivot));
-            let dp_dn = sc.density * g_rel.dot(&edge.normal);
-            let pressure = (p.pressure[i] - dp_dn * patch.depth).max(0.0);
-            let f = edge.normal * (pressure * patch.length * sc.tank_breadth);
-            let arm = surface - sc.pivot;
-            let load = &mut loads[edge.body - 1];
-            load[0] += f.x;
-            load[1] += f.y;
-            load[2] += arm.x * f.y - arm.y * f.x;
-        }
-        loads
     }
 
     /// Free-surface elevation at each gauge from the liquid column above it: every fluid
@@ -178,4 +142,44 @@ impl Solver {
 /// section: through the wall layer, which a fluid particle does not cross.
 pub(crate) fn escaped(outline: &Outline, q: Vec2, depth: f64) -> bool {
     !outline.in_domain(q) && outline.nearest_edge(q).1 > depth
+}
+
+impl<const D: usize, K: Kinematics<D>> Solver<D, K> {
+    /// The fluid's load on each internal (baffle or obstacle) in the section plane, as
+    /// [x, z, moment]: the force in the tank frame \[N\] and its moment about the pivot [N m].
+    /// The pressure of each of its wall-layer particles is carried to the surface in front of
+    /// it, as a sensor carries it (dp/dn = rho (g - a_wall) . n, on the wetted particles), and
+    /// acts on the particle's share of the face.
+    pub fn internal_loads(&self) -> Vec<[f64; 3]> {
+        let n = self.scene.geometry.internals.len();
+        let mut loads = vec![[0.0; 3]; n];
+        // Called every sub-step: a section without internals has nothing to sum.
+        let (Some(outline), true) = (&self.outline, n > 0) else {
+            return loads;
+        };
+        let p = &self.particles;
+        let (sc, kin, pivot) = (&self.scene, &self.kinematics, self.pivot());
+        let g = down::<D>(sc.gravity);
+        for i in p.n_fluid..p.n_active() {
+            let patch = p.wall_patch[i - p.n_fluid];
+            let Some(edge) = outline.edges.get(patch.edge as usize) else {
+                continue;
+            };
+            if edge.body == 0 || p.pressure[i] <= 0.0 {
+                continue;
+            }
+            let normal = from_section::<D>(edge.normal, 0.0);
+            let surface = p.home(i) - normal * patch.depth;
+            let g_rel = kin.rotate_to_tank(g - kin.acceleration_of(surface, pivot));
+            let dp_dn = sc.density * g_rel.dot(&normal);
+            let pressure = (p.pressure[i] - dp_dn * patch.depth).max(0.0);
+            let f = in_section(normal * (pressure * patch.length * self.out_of_plane()));
+            let arm = in_section(surface) - sc.pivot;
+            let load = &mut loads[edge.body - 1];
+            load[0] += f.x;
+            load[1] += f.y;
+            load[2] += arm.x * f.y - arm.y * f.x;
+        }
+        loads
+    }
 }

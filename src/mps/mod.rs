@@ -26,7 +26,7 @@ pub use kinematics::{TankKinematics, TankMotion, TankPose};
 pub use measure::Measurements;
 pub use scene::{SceneConfig, SceneError};
 pub use scheme::{PressureScheme, SchemeOptions};
-pub use solver::{AdvanceReport, Solver, SolverSettings, StepProfile};
+pub use solver::{AdvanceReport, Solver, Solver3d, SolverSettings, StepProfile};
 
 pub use crate::tank::{Vec2, kinematics};
 

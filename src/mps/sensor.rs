@@ -17,18 +17,18 @@
 //! wall sensor; in a moving tank it follows the wall's acceleration.
 
 use super::Vec2;
-use super::kinematics::TankKinematics;
 use super::particles::Particles;
 use super::scene::{ParticleLayout, SceneConfig, Wall};
 use crate::tank::Outline;
+use crate::tank::placement::{Kinematics, VecD, down};
 
 /// One sensor: where it is and which wall particles it reads.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Sensor {
+pub struct Sensor<const D: usize = 2> {
     /// The point on the wall surface, tank frame \[m\].
-    pub point: Vec2,
+    pub point: VecD<D>,
     /// Outward normal of its wall, tank frame.
-    pub normal: Vec2,
+    pub normal: VecD<D>,
     /// Distance from the wall surface to the wall layer \[m\].
     pub depth: f64,
     /// Wall-layer particles under the face and their weights (summing to 1).
@@ -177,21 +177,23 @@ impl Sensor {
                 .collect(),
         }
     }
+}
 
+impl<const D: usize> Sensor<D> {
     /// Gauge pressure at the wall surface \[Pa\]: the face mean of the wall-layer pressure,
     /// carried from the layer to the surface by dp/dn = rho (g - a_wall) . n. The correction
     /// applies to the wetted share of the face only (a wall particle with no fluid against it
     /// is a free-surface particle at p = 0), so a dry roof sensor reads 0, not the head of half
     /// a spacing.
-    pub fn pressure(
+    pub fn pressure<K: Kinematics<D>>(
         &self,
         pressure: &[f64],
-        kin: &TankKinematics,
-        pivot: Vec2,
+        kin: &K,
+        pivot: VecD<D>,
         density: f64,
         gravity: f64,
     ) -> f64 {
-        let g_rel = Vec2::new(0.0, -gravity) - kin.acceleration_of(self.point, pivot);
+        let g_rel = down::<D>(gravity) - kin.acceleration_of(self.point, pivot);
         let dp_dn = density * kin.rotate_to_tank(g_rel).dot(&self.normal);
         if !self.tap_depth.is_empty() {
             let at_surface = self.taps.iter().zip(&self.tap_depth).map(|(&(i, wi), d)| {

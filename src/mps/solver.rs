@@ -6,6 +6,7 @@
 //! Every 20 sub-steps the fluid particles are re-stored in cell order (memory locality); a
 //! particle keeps its `id`. All parallel loops run in the solver's own thread pool.
 
+use super::Vec2;
 use super::energy::EnergyBudget;
 use super::error::SolverError;
 use super::kernel::LatticeConstants;
@@ -14,11 +15,13 @@ use super::neighbours;
 use super::particles::{self, Particles};
 use super::pressure::pcg::Preconditioner;
 use super::pressure::reuse::FrozenMultigrid;
+use super::prism::{self, BreadthLattice};
 use super::scene::{ParticleLayout, ParticleScene, SceneConfig, SceneError};
 use super::scheme::{self, Relaxation, SchemeOptions};
 use super::sensor::Sensor;
 use super::step::SubstepFailure;
-use super::{DIM, Vec2};
+use crate::tank::placement::{Kinematics, MatD, VecD, axial, down, from_section, in_section};
+use crate::tank::six_dof::SixDofKinematics;
 use crate::tank::{CarriedFluid, Outline};
 use std::sync::{Arc, Mutex};
 
@@ -66,9 +69,9 @@ impl Default for SolverSettings {
     }
 }
 
-/// What one `advance_to` did, and the sensor statistics over its interval.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct AdvanceReport {
+/// What one `advance_to` did, and the sensor statistics over its interval, in D dimensions.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AdvanceReport<const D: usize = 2> {
     pub substeps: usize,
     /// PCG iterations summed over the sub-steps.
     pub ppe_iterations: usize,
@@ -90,16 +93,60 @@ pub struct AdvanceReport {
     /// Per sensor: time mean over the interval \[Pa\].
     pub sensor_mean: Vec<f64>,
     /// Force of the fluid on the tank, tank frame, mean over the interval \[N\].
-    pub force: Vec2,
-    /// Moment of the fluid on the tank about the pivot, mean over the interval [N m].
-    pub moment: f64,
-    /// Per internal (baffle or obstacle): the fluid's force on it, tank frame \[N\], and its
-    /// moment about the pivot [N m], as [x, z, moment], mean over the interval.
+    pub force: VecD<D>,
+    /// Moment of the fluid on the tank about the pivot, inertial frame, mean over the interval,
+    /// as the skew matrix f r^T - r f^T [N m] (`placement::moment_bivector`): read it with
+    /// `planar_moment` in 2D and `moment_vector` in 3D.
+    pub moment: MatD<D>,
+    /// Per internal (baffle or obstacle): the fluid's force on it in the section plane, tank
+    /// frame \[N\], and its moment about the pivot in that plane [N m], as [x, z, moment], mean
+    /// over the interval.
     pub internal_loads: Vec<[f64; 3]>,
     /// Wall-clock seconds spent in each phase of the sub-steps.
     pub profile: StepProfile,
     /// What each phase of the sub-steps did to the fluid's mechanical energy, summed \[J\].
     pub energy: EnergyBudget,
+}
+
+impl<const D: usize> Default for AdvanceReport<D> {
+    fn default() -> Self {
+        Self {
+            substeps: 0,
+            ppe_iterations: 0,
+            ppe_residual: 0.0,
+            max_courant: 0.0,
+            min_pair_distance: 0.0,
+            surface_particles: 0,
+            trapped_unknowns: 0,
+            wall_contacts: 0,
+            sensor_max: Vec::new(),
+            sensor_mean: Vec::new(),
+            force: VecD::zeros(),
+            moment: MatD::zeros(),
+            internal_loads: Vec::new(),
+            profile: StepProfile::default(),
+            energy: EnergyBudget::default(),
+        }
+    }
+}
+
+impl AdvanceReport<2> {
+    /// The moment about the pivot [N m], positive turning +x toward +z (positive theta).
+    pub fn planar_moment(&self) -> f64 {
+        self.moment[(1, 0)]
+    }
+
+    /// Sets the moment from its planar value (`planar_moment`).
+    pub fn set_planar_moment(&mut self, m: f64) {
+        self.moment = MatD::<2>::new(0.0, -m, m, 0.0);
+    }
+}
+
+impl AdvanceReport<3> {
+    /// The moment about the pivot as a vector (r x f), inertial frame [N m].
+    pub fn moment_vector(&self) -> VecD<3> {
+        axial(&self.moment)
+    }
 }
 
 /// Wall-clock seconds per phase of a sub-step, summed over sub-steps: where the time goes.
@@ -135,27 +182,30 @@ impl StepProfile {
     }
 }
 
-/// A running simulation: scene, settings and the complete mutable state.
+/// A running simulation: scene, settings and the complete mutable state, in D dimensions with
+/// the tank's kinematics K: the 2D section under `TankKinematics` (the default) or the section
+/// extruded across the breadth under six degrees of freedom ([`Solver3d`]).
 #[derive(Clone, Debug)]
-pub struct Solver {
+pub struct Solver<const D: usize = 2, K = TankKinematics> {
     pub(crate) scene: SceneConfig,
     pub(crate) settings: SolverSettings,
     /// How the particles fill the scene (derived from it: spacings and counts).
     pub(crate) layout: ParticleLayout,
     pub(crate) lattice: LatticeConstants,
-    pub(crate) particles: Particles,
+    pub(crate) particles: Particles<D>,
     /// Particle number density of active particles at the end of the last sub-step.
     pub(crate) density_number: Vec<f64>,
     pub(crate) time: f64,
     pub(crate) substeps_total: u64,
     /// Tank kinematics at `time`.
-    pub(crate) kinematics: TankKinematics,
-    pub(crate) last: AdvanceReport,
+    pub(crate) kinematics: K,
+    pub(crate) last: AdvanceReport<D>,
     /// The sensors: the wall-layer particles each reads (a flush transducer).
-    pub(crate) sensors: Vec<Sensor>,
+    pub(crate) sensors: Vec<Sensor<D>>,
     /// The section and internals of a shaped tank (None for the rectangle).
     pub(crate) outline: Option<Outline>,
-    /// The fluid the particles carry, as a rigid body at rest (derived from the scene once).
+    /// The fluid the particles carry, as a rigid body at rest (derived from the scene once; in
+    /// 3D its section-plane part, `Solver::carried_fluid`).
     pub(crate) carried: CarriedFluid,
     /// The multigrid hierarchy kept across sub-steps (part of the state: it shapes the PCG
     /// iterates, so a restored state needs it to continue bit for bit).
@@ -174,29 +224,12 @@ pub struct Solver {
 const SORT_INTERVAL: u64 = 20;
 
 impl Solver {
-    /// Builds the scene at rest at t = 0 with hydrostatic initial pressure.
+    /// Builds the 2D scene at rest at t = 0 with hydrostatic initial pressure.
     pub fn new(scene: SceneConfig, settings: SolverSettings) -> Result<Self, SceneError> {
         let filled = ParticleScene::new(&scene, settings.spacing);
-        filled.validate()?;
-        validate_settings(&settings)?;
-        if let Some(Ok(outline)) = scene.outline() {
-            let radius = settings.scheme.kernel_radius;
-            if let Some((k, what, least)) =
-                crate::mps::section::thinnest_feature(&scene, &outline, settings.spacing, radius)
-            {
-                return Err(SceneError {
-                    parameter: format!("tank.internals (item {k})"),
-                    message: format!(
-                        "its {what} is below the {least} m that particles at particle.spacing = {} \
-                         with a kernel of {radius} spacings represent: lower the spacing or widen it",
-                        settings.spacing
-                    ),
-                });
-            }
-        }
+        validate(&scene, &filled, &settings)?;
         let layout = filled.layout();
-        let lattice = LatticeConstants::for_lattice(DIM, layout.l0, settings.scheme.kernel_radius);
-        let mut particles = filled.build_particles();
+        let particles = filled.build_particles();
         let outline = scene.outline().transpose()?;
         let carried = match outline {
             None => CarriedFluid::block(
@@ -206,8 +239,79 @@ impl Solver {
             ),
             Some(_) => lattice_fluid(&particles.position[..particles.n_fluid], &layout, &scene),
         };
-        let fluid_mass = carried.mass;
         let sensors = Sensor::place_all(&scene, &layout, &particles, outline.as_ref());
+        Self::at_rest(
+            scene,
+            settings,
+            (layout, particles),
+            (outline, carried),
+            sensors,
+        )
+    }
+}
+
+/// The 3D tank: its section extruded across the breadth, under six degrees of freedom.
+pub type Solver3d = Solver<3, SixDofKinematics>;
+
+impl Solver3d {
+    /// Builds the 3D scene at rest at t = 0 with hydrostatic initial pressure: the section
+    /// (any shape, with its internals) extruded across `tank_breadth` and closed by two end
+    /// walls ([`prism`]); the kernel's spacing l0 = (dx dy dz)^(1/3). The pivot lies on the
+    /// breadth's centre line, (pivot.x, B / 2, pivot.z). Sensors and gauges are not placed in
+    /// 3D yet: a scene with any is refused.
+    pub fn new_3d(scene: SceneConfig, settings: SolverSettings) -> Result<Self, SceneError> {
+        let filled = ParticleScene::new(&scene, settings.spacing);
+        validate(&scene, &filled, &settings)?;
+        for (what, given) in [
+            ("tank.sensors", scene.sensors.len()),
+            ("tank.gauges", scene.gauges.len()),
+        ] {
+            if given > 0 {
+                return Err(SceneError {
+                    parameter: what.into(),
+                    message: format!(
+                        "{given} given, but the 3D tank places none yet: give an empty list"
+                    ),
+                });
+            }
+        }
+        let mut layout = filled.layout();
+        let section = scene
+            .geometry
+            .outline(scene.tank_length, scene.tank_height)?;
+        let particles = prism::build(&scene, &section, &layout);
+        let dy = BreadthLattice::of(scene.tank_breadth, layout.l0).dy;
+        layout.l0 = (layout.dx * dy * layout.dz).cbrt();
+        let outline = (!scene.geometry.is_rectangle()).then_some(section);
+        let section_points: Vec<Vec2> = particles.position[..particles.n_fluid]
+            .iter()
+            .map(|q| in_section(*q))
+            .collect();
+        let mut carried = lattice_fluid(&section_points, &layout, &scene);
+        carried.mass *= dy / scene.tank_breadth;
+        carried.inertia *= dy / scene.tank_breadth;
+        Self::at_rest(
+            scene,
+            settings,
+            (layout, particles),
+            (outline, carried),
+            Vec::new(),
+        )
+    }
+}
+
+impl<const D: usize, K: Kinematics<D>> Solver<D, K> {
+    /// The solver at rest at t = 0 on built particles: the hydrostatic start, the thread pool,
+    /// the first readings.
+    fn at_rest(
+        scene: SceneConfig,
+        settings: SolverSettings,
+        (layout, mut particles): (ParticleLayout, Particles<D>),
+        (outline, carried): (Option<Outline>, CarriedFluid),
+        sensors: Vec<Sensor<D>>,
+    ) -> Result<Self, SceneError> {
+        let lattice = LatticeConstants::for_lattice(D, layout.l0, settings.scheme.kernel_radius);
+        let fluid_mass = carried.mass;
         // Hydrostatic start: the first solve then only corrects, and outputs at t = 0 make sense.
         let top = scene.fluid_depth - 0.5 * layout.dz;
         let rho_g = scene.density * scene.gravity;
@@ -219,11 +323,10 @@ impl Solver {
         // at c = 20 m/s; below a nanometre at water's own compressibility).
         let alpha = settings.scheme.effective_compressibility(scene.density);
         for q in &mut particles.position[..particles.n_fluid] {
-            let z = q.y.clamp(0.0, top);
-            q.y -= alpha * rho_g * (top * z - 0.5 * z * z);
+            let z = q[D - 1].clamp(0.0, top);
+            q[D - 1] -= alpha * rho_g * (top * z - 0.5 * z * z);
         }
         let n_active = particles.n_active();
-        let n_sensors = scene.sensors.len();
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(settings.threads)
             .thread_name(|i| format!("mps-tank-{i}"))
@@ -241,7 +344,7 @@ impl Solver {
             density_number: vec![lattice.n0; n_active],
             time: 0.0,
             substeps_total: 0,
-            kinematics: TankKinematics::AT_REST,
+            kinematics: K::AT_REST,
             last: AdvanceReport::default(),
             sensors,
             outline,
@@ -256,9 +359,19 @@ impl Solver {
         solver.last.min_pair_distance = 1.0;
         solver.last.internal_loads = solver.internal_loads();
         // At rest the tank carries the fluid's weight.
-        solver.last.force = Vec2::new(0.0, -fluid_mass * solver.scene.gravity);
-        debug_assert_eq!(solver.last.sensor_max.len(), n_sensors);
+        solver.last.force = down(fluid_mass * solver.scene.gravity);
         Ok(solver)
+    }
+
+    /// The pivot, tank frame: the scene's (x, z), on the breadth's centre line in 3D.
+    pub fn pivot(&self) -> VecD<D> {
+        from_section(self.scene.pivot, 0.5 * self.scene.tank_breadth)
+    }
+
+    /// The extent a 2D particle or wall patch stands for out of its plane: the tank's breadth
+    /// in 2D, 1 in 3D (a particle there is a volume, a patch an area).
+    pub(crate) fn out_of_plane(&self) -> f64 {
+        if D == 2 { self.scene.tank_breadth } else { 1.0 }
     }
 
     pub fn scene(&self) -> &SceneConfig {
@@ -273,16 +386,16 @@ impl Solver {
         self.time
     }
 
-    pub fn particles(&self) -> &Particles {
+    pub fn particles(&self) -> &Particles<D> {
         &self.particles
     }
 
     /// The sensors: the wall-layer particles each reads and how.
-    pub fn sensors(&self) -> &[Sensor] {
+    pub fn sensors(&self) -> &[Sensor<D>] {
         &self.sensors
     }
 
-    pub fn kinematics(&self) -> &TankKinematics {
+    pub fn kinematics(&self) -> &K {
         &self.kinematics
     }
 
@@ -306,15 +419,17 @@ impl Solver {
         self.carried.mass
     }
 
-    /// The fluid the particles carry as a rigid body: mass, centroid and inertia at rest.
+    /// The fluid the particles carry as a rigid body: mass, centroid and inertia at rest (in
+    /// 3D: the whole mass, the (x, z) centroid and the inertia about the breadth's axis).
     pub fn carried_fluid(&self) -> &CarriedFluid {
         &self.carried
     }
 
-    /// Mass of one fluid particle \[kg\]: l0^2 of liquid for the tank's breadth.
+    /// Mass of one fluid particle \[kg\]: l0^2 of liquid for the tank's breadth in 2D, l0^3 in
+    /// 3D.
     pub fn particle_mass(&self) -> f64 {
         let l0 = self.spacing();
-        self.scene.density * l0 * l0 * self.scene.tank_breadth
+        (0..D).fold(self.scene.density, |m, _| m * l0) * self.out_of_plane()
     }
 
     /// Total sub-steps since the start.
@@ -327,7 +442,7 @@ impl Solver {
         self.pool.current_num_threads()
     }
 
-    pub fn last_report(&self) -> &AdvanceReport {
+    pub fn last_report(&self) -> &AdvanceReport<D> {
         &self.last
     }
 
@@ -343,11 +458,11 @@ impl Solver {
 
     /// Places the whole scene rigidly at the given kinematics (fluid moves with the tank), for a
     /// run that starts away from the zero pose. Only meaningful before the first advance.
-    pub fn place_rigidly(&mut self, kin: TankKinematics) -> Result<(), SolverError> {
+    pub fn place_rigidly(&mut self, kin: K) -> Result<(), SolverError> {
         if !kin.is_finite() {
             return Err(SolverError::InvalidMotion { time: self.time });
         }
-        let pivot = self.scene.pivot;
+        let pivot = self.pivot();
         let old = self.kinematics;
         let p = &mut self.particles;
         for i in 0..p.len() {
@@ -363,8 +478,8 @@ impl Solver {
     pub fn advance_to(
         &mut self,
         t_end: f64,
-        motion: &dyn TankMotion,
-    ) -> Result<&AdvanceReport, SolverError> {
+        motion: &dyn TankMotion<K>,
+    ) -> Result<&AdvanceReport<D>, SolverError> {
         if !t_end.is_finite() || t_end < self.time - 1e-12 * self.time.abs().max(1.0) {
             return Err(SolverError::TimeInPast {
                 now: self.time,
@@ -399,7 +514,7 @@ impl Solver {
         }
     }
 
-    fn advance_inner(&mut self, t_end: f64, motion: &dyn TankMotion) -> Result<(), SolverError> {
+    fn advance_inner(&mut self, t_end: f64, motion: &dyn TankMotion<K>) -> Result<(), SolverError> {
         let n_sensors = self.sensors.len();
         let mut report = AdvanceReport {
             sensor_max: vec![f64::NEG_INFINITY; n_sensors],
@@ -469,8 +584,7 @@ impl Solver {
             report.trapped_unknowns = result.trapped;
             report.wall_contacts += result.wall_contacts;
             report.force += kin.rotate_to_tank(result.force) * dt;
-            // The 2D moment turning +x toward +z: the bivector's (1, 0) entry.
-            report.moment += result.moment[(1, 0)] * dt;
+            report.moment += result.moment * dt;
             report.profile.add(&result.profile);
             report.energy.add(&result.energy);
             let p = self.sensor_pressures();
@@ -566,7 +680,7 @@ impl Solver {
                 s.pressure(
                     &self.particles.pressure,
                     &self.kinematics,
-                    sc.pivot,
+                    self.pivot(),
                     sc.density,
                     sc.gravity,
                 )
@@ -578,11 +692,7 @@ impl Solver {
 /// The hydrostatic start's pressures, in 2D or 3D (z the last axis): rho g (top - z) at every
 /// fluid particle and at every wall-layer particle within the dam-break column, `top` the
 /// height of the fill's top row.
-pub(super) fn hydrostatic_start<const D: usize>(
-    particles: &mut Particles<D>,
-    scene: &SceneConfig,
-    top: f64,
-) {
+fn hydrostatic_start<const D: usize>(particles: &mut Particles<D>, scene: &SceneConfig, top: f64) {
     let rho_g = scene.density * scene.gravity;
     for i in 0..particles.n_active() {
         let q = if i < particles.n_fluid {
@@ -613,6 +723,32 @@ fn lattice_fluid(fluid: &[Vec2], lay: &ParticleLayout, scene: &SceneConfig) -> C
         centroid,
         inertia: cell_mass * (spread + own * fluid.len() as f64),
     }
+}
+
+/// Refuses a scene the particles cannot represent or settings outside their ranges.
+fn validate(
+    scene: &SceneConfig,
+    filled: &ParticleScene,
+    settings: &SolverSettings,
+) -> Result<(), SceneError> {
+    filled.validate()?;
+    validate_settings(settings)?;
+    if let Some(Ok(outline)) = scene.outline() {
+        let radius = settings.scheme.kernel_radius;
+        if let Some((k, what, least)) =
+            crate::mps::section::thinnest_feature(scene, &outline, settings.spacing, radius)
+        {
+            return Err(SceneError {
+                parameter: format!("tank.internals (item {k})"),
+                message: format!(
+                    "its {what} is below the {least} m that particles at particle.spacing = {} \
+                     with a kernel of {radius} spacings represent: lower the spacing or widen it",
+                    settings.spacing
+                ),
+            });
+        }
+    }
+    Ok(())
 }
 
 fn validate_settings(s: &SolverSettings) -> Result<(), SceneError> {

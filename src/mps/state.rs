@@ -160,7 +160,7 @@ impl Solver {
         w.f64(l.min_pair_distance);
         w.f64(l.force.x);
         w.f64(l.force.y);
-        w.f64(l.moment);
+        w.f64(l.planar_moment());
         w.f64s(&l.sensor_max);
         w.f64s(&l.sensor_mean);
         w.f64s(&l.internal_loads.concat());
@@ -215,9 +215,9 @@ impl Solver {
             max_courant: r.f64()?,
             min_pair_distance: r.f64()?,
             force: Vec2::new(r.f64()?, r.f64()?),
-            moment: r.f64()?,
             ..Default::default()
         };
+        last.set_planar_moment(r.f64()?);
         last.sensor_max = r.f64s(ns, "sensor maxima")?;
         last.sensor_mean = r.f64s(ns, "sensor means")?;
         let n_internals = self.scene.geometry.internals.len();

@@ -29,7 +29,9 @@ use super::pressure::{self, NOT_UNKNOWN, PressureSystem};
 use super::scheme::{self, Relaxation, SourceModel};
 use super::solver::{Solver, SolverSettings, StepProfile};
 use crate::tank::Outline;
-use crate::tank::placement::{MatD, Placement, VecD, moment_bivector};
+use crate::tank::placement::{
+    Kinematics, MatD, Placement, VecD, down, from_section, in_section, moment_bivector,
+};
 use rayon::prelude::*;
 use std::time::Instant;
 
@@ -100,13 +102,13 @@ struct Health {
     wall_contacts: usize,
 }
 
-impl Solver {
-    /// One sub-step of the 2D tank under `motion`.
+impl<const D: usize, K: Kinematics<D>> Solver<D, K> {
+    /// One sub-step of the tank under `motion`.
     pub(super) fn substep(
         &self,
         dt: f64,
-        motion: &dyn TankMotion,
-    ) -> Result<SubstepResult, SubstepFailure> {
+        motion: &dyn TankMotion<K>,
+    ) -> Result<SubstepResult<D>, SubstepFailure> {
         let t_next = self.time + dt;
         let kin_next = motion.kinematics(t_next);
         if !kin_next.is_finite() {
@@ -115,11 +117,11 @@ impl Solver {
             }));
         }
         self.step_context()
-            .substep(dt, &kin_next.placement(self.scene.pivot))
+            .substep(dt, &kin_next.placement(self.pivot()))
     }
 
     /// What a sub-step of this solver reads.
-    pub(super) fn step_context(&self) -> StepContext<'_, 2> {
+    pub(super) fn step_context(&self) -> StepContext<'_, D> {
         let sc = &self.scene;
         StepContext {
             settings: &self.settings,
@@ -127,13 +129,13 @@ impl Solver {
             particles: &self.particles,
             ppe_multigrid: self.ppe_multigrid.as_ref(),
             time: self.time,
-            now: self.kinematics.placement(sc.pivot),
+            now: self.kinematics.placement(self.pivot()),
             spacing: self.spacing(),
             particle_mass: self.particle_mass(),
             density: sc.density,
             viscosity: sc.viscosity,
             gravity: sc.gravity,
-            bounds: Vec2::new(sc.tank_length, sc.tank_height),
+            bounds: from_section(Vec2::new(sc.tank_length, sc.tank_height), sc.tank_breadth),
             outline: self.outline.as_ref(),
         }
     }
@@ -177,18 +179,6 @@ fn strictly_lower<const D: usize>(m: &MatD<D>) -> impl Iterator<Item = &f64> {
 /// default scene a 20 m jump of the tank within 20 ms (peak acceleration 3e4 g) still runs, in
 /// 2300 sub-steps; a 50 m one is refused.
 const MIN_DT_FRACTION: f64 = 1e-3;
-
-/// Gravity, along -z (the last axis).
-fn down<const D: usize>(g: f64) -> VecD<D> {
-    let mut v = VecD::<D>::zeros();
-    v[D - 1] = -g;
-    v
-}
-
-/// The section-plane (x, z) coordinates of a tank-frame point.
-fn in_section<const D: usize>(q: VecD<D>) -> Vec2 {
-    Vec2::new(q[0], q[D - 1])
-}
 
 impl<const D: usize> StepContext<'_, D> {
     /// Sub-step limit (`Solver::stable_dt`), the accelerations read from the placement.
@@ -822,7 +812,7 @@ pub(super) fn keep_inside<const D: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::mps::kinematics::{Harmonic, TankKinematics, TankMotion, TankPose};
+    use crate::mps::kinematics::{TankKinematics, TankPose};
     use crate::tank::six_dof::{SixDofKinematics, SixDofPose};
 
     #[test]
@@ -896,254 +886,5 @@ mod tests {
         let rel = at.rotate_to_tank(u - at.velocity_of(on_wall));
         let reflected = VecD::<3>::new(0.1, -e * 1.5, e * 0.8);
         assert!((rel - reflected).norm() < 1e-12, "{rel:?}");
-    }
-
-    /// A 3D tank's particles at rest at `spacing` with the hydrostatic start's pressures.
-    fn tank_3d(tank: &crate::tank::SceneConfig, spacing: f64) -> (Particles<3>, f64) {
-        use crate::mps::scene::ParticleScene;
-        let lay = ParticleScene::new(tank, spacing).layout();
-        let outline = tank
-            .geometry
-            .outline(tank.tank_length, tank.tank_height)
-            .unwrap();
-        let mut particles = crate::mps::prism::build(tank, &outline, &lay);
-        let top = tank.fluid_depth - 0.5 * lay.dz;
-        crate::mps::solver::hydrostatic_start(&mut particles, tank, top);
-        (particles, lay.dz)
-    }
-
-    /// Runs a 3D tank sub-step by sub-step at the stable sub-step from the hydrostatic start
-    /// under `motion` (about `pivot`) to `end`; after each sub-step past `from`, `observe` gets
-    /// its end time and length, the particles, the force on the tank and its moment about the
-    /// pivot.
-    fn run_3d(
-        tank: &crate::tank::SceneConfig,
-        spacing: f64,
-        (motion, pivot): (impl Fn(f64) -> SixDofKinematics, VecD<3>),
-        (from, end): (f64, f64),
-        mut observe: impl FnMut((f64, f64), &Particles<3>, VecD<3>, VecD<3>),
-    ) {
-        use crate::mps::kernel::LatticeConstants;
-        use crate::tank::placement::axial;
-        let settings = SolverSettings {
-            spacing,
-            threads: 2,
-            ..Default::default()
-        };
-        let (mut particles, _) = tank_3d(tank, spacing);
-        let lattice = LatticeConstants::for_lattice(3, spacing, settings.scheme.kernel_radius);
-        let bounds = VecD::<3>::new(tank.tank_length, tank.tank_breadth, tank.tank_height);
-        let (mut multigrid, mut time) = (None, 0.0);
-        while time < end - 1e-9 {
-            let context = StepContext {
-                settings: &settings,
-                lattice,
-                particles: &particles,
-                ppe_multigrid: multigrid.as_ref(),
-                time,
-                now: motion(time).placement(pivot),
-                spacing,
-                particle_mass: tank.density * spacing.powi(3),
-                density: tank.density,
-                viscosity: tank.viscosity,
-                gravity: tank.gravity,
-                bounds,
-                outline: None,
-            };
-            let dt = context.stable_dt().min(end - time);
-            let step = match context.substep(dt, &motion(time + dt).placement(pivot)) {
-                Ok(step) => step,
-                Err(SubstepFailure::TooFar(c)) => panic!("moved {c} spacings at {time} s"),
-                Err(SubstepFailure::Fatal(e)) => panic!("{e}"),
-            };
-            particles.position = step.position;
-            particles.velocity = step.velocity;
-            particles.pressure = step.pressure;
-            multigrid = step.ppe_multigrid;
-            time += dt;
-            if time > from {
-                observe((time, dt), &particles, step.force, axial(&step.moment));
-            }
-        }
-    }
-
-    /// A 3D box at rest from the hydrostatic start: the wall layer's time-mean pressure on each
-    /// of the five wetted faces, row by row up to half the depth, against the compressible
-    /// liquid's rho g (h - z) at the wall surface (on the floor, extrapolated through the half
-    /// spacing behind it), and the force on the tank against the fluid's weight.
-    #[test]
-    fn in_3d_a_box_at_rest_holds_the_hydrostatic_pressure_on_every_face_and_weighs_its_fluid() {
-        use std::collections::BTreeMap;
-        let tank = crate::tank::SceneConfig {
-            tank_length: 0.2,
-            tank_breadth: 0.1,
-            tank_height: 0.25,
-            fluid_depth: 0.15,
-            ..Default::default()
-        };
-        let spacing = 0.01;
-        let (rho, g, h) = (tank.density, tank.gravity, tank.fluid_depth);
-        let (start, dz) = tank_3d(&tank, spacing);
-        let weight = tank.density * spacing.powi(3) * start.n_fluid as f64 * g;
-        // Per (face, row of the wall lattice): the pressure summed over sub-steps and particles.
-        let mut faces: BTreeMap<(u32, i64), (f64, usize)> = BTreeMap::new();
-        let mut fz = Vec::new();
-        let at_rest = (|_| SixDofKinematics::AT_REST, VecD::<3>::zeros());
-        run_3d(&tank, spacing, at_rest, (0.3, 0.6), |_, p, force, _| {
-            fz.push(force.z);
-            for i in p.n_fluid..p.n_active() {
-                let patch = p.wall_patch[i - p.n_fluid];
-                let z = p.home(i).z;
-                if patch.length > 0.0 && z < 0.5 * h {
-                    let row = (z / dz).floor() as i64;
-                    let sum = faces.entry((patch.edge, row)).or_default();
-                    *sum = (sum.0 + p.pressure[i], sum.1 + 1);
-                }
-            }
-        });
-        let alpha = SolverSettings::default()
-            .scheme
-            .effective_compressibility(rho);
-        let hydrostatic = |z: f64| rho * g * (h - z - alpha * rho * g * (h * z - 0.5 * z * z));
-        let mut wetted = std::collections::BTreeSet::new();
-        for ((face, row), (sum, n)) in faces {
-            let z = (row as f64 + 0.5) * dz;
-            let (got, exact) = if row < 0 {
-                (sum / n as f64 - rho * g * dz * 0.5, hydrostatic(0.0))
-            } else {
-                (sum / n as f64, hydrostatic(z))
-            };
-            let err = (got - exact) / exact;
-            println!(
-                "face {face} at z {z:+.3} m: {got:.1} Pa vs {exact:.1} Pa ({:+.2} %)",
-                100.0 * err
-            );
-            assert!(err.abs() < 0.03, "face {face}, z {z}: {got} vs {exact}");
-            wetted.insert(face);
-        }
-        assert_eq!(
-            wetted.len(),
-            5,
-            "the floor, two side walls and two end walls"
-        );
-        let mean_fz = fz.iter().sum::<f64>() / fz.len() as f64;
-        println!(
-            "force z {mean_fz:.3} N vs weight {weight:.3} N, {} sub-steps averaged",
-            fz.len()
-        );
-        assert!(
-            (mean_fz + weight).abs() < 0.01 * weight,
-            "{mean_fz} vs {weight}"
-        );
-    }
-
-    /// A square tank yawing about its vertical centre line: by its symmetry the liquid's centre
-    /// of mass stays on the axis, so the tank feels no horizontal force; averaged over 50 ms
-    /// (a co-simulation step) it stays within 1 % of the weight.
-    #[test]
-    fn in_3d_a_square_tank_yawing_about_its_centre_feels_no_horizontal_force() {
-        let tank = crate::tank::SceneConfig {
-            tank_length: 0.2,
-            tank_breadth: 0.2,
-            tank_height: 0.2,
-            fluid_depth: 0.1,
-            ..Default::default()
-        };
-        let spacing = 0.02;
-        let weight =
-            tank.density * tank.tank_length * tank.tank_breadth * tank.fluid_depth * tank.gravity;
-        let yaw = Harmonic {
-            amplitude: SixDofPose::new([0.0, 0.0, 0.0, 0.0, 0.0, 0.3]),
-            omega: 2.0 * std::f64::consts::PI,
-            ramp: 0.5,
-        };
-        let yaw = |t| yaw.kinematics(t);
-        let (window, end): (f64, f64) = (0.05, 1.5);
-        let mut windows = vec![(VecD::<3>::zeros(), 0.0); (end / window).round() as usize];
-        let mut largest_yaw_moment = 0.0f64;
-        let pivot = VecD::<3>::new(0.1, 0.1, 0.0);
-        run_3d(
-            &tank,
-            spacing,
-            (yaw, pivot),
-            (0.0, end),
-            |(t, dt), _, force, moment| {
-                let w = &mut windows[((t - 0.5 * dt) / window) as usize];
-                *w = (w.0 + force * dt, w.1 + dt);
-                largest_yaw_moment = largest_yaw_moment.max(moment.z.abs());
-            },
-        );
-        let horizontal = windows
-            .iter()
-            .map(|(f, span)| f.xy().norm() / span)
-            .fold(0.0, f64::max);
-        println!(
-            "largest horizontal force over {window} s: {horizontal:.4} N ({:.2} % of the weight); \
-             largest yaw moment {largest_yaw_moment:.4} N m",
-            100.0 * horizontal / weight
-        );
-        assert!(
-            horizontal < 0.01 * weight,
-            "{horizontal} N against {weight} N"
-        );
-        assert!(largest_yaw_moment > 0.0);
-    }
-
-    /// A tank rolled and pitched together and held: once the liquid has settled, its moment
-    /// about the pivot is its weight at its centroid, the box's liquid below a level surface
-    /// (a tank-frame plane of slopes a, b through the fill depth h: the centroid lies
-    /// a L^2 / 12 h and b B^2 / 12 h off the centre, at (h^2 + a^2 L^2 / 12 + b^2 B^2 / 12) / 2 h).
-    #[test]
-    fn in_3d_a_tank_held_rolled_and_pitched_carries_the_hydrostatic_moment() {
-        use crate::tank::kinematics::smooth_ramp;
-        let tank = crate::tank::SceneConfig {
-            tank_length: 0.2,
-            tank_breadth: 0.16,
-            tank_height: 0.2,
-            fluid_depth: 0.1,
-            ..Default::default()
-        };
-        let spacing = 0.02;
-        let (l, b, h) = (tank.tank_length, tank.tank_breadth, tank.fluid_depth);
-        let (roll, pitch, ramp) = (0.1, 0.08, 1.0);
-        let tilt = move |t: f64| {
-            let (e, de, dde) = smooth_ramp(t, ramp);
-            let at = |k: f64| SixDofPose::new([0.0, 0.0, 0.0, roll * k, pitch * k, 0.0]);
-            SixDofKinematics {
-                pose: at(e),
-                velocity: at(de),
-                acceleration: at(dde),
-            }
-        };
-        let pivot = VecD::<3>::new(0.5 * l, 0.5 * b, 0.0);
-        let (mut moment_sum, mut span) = (VecD::<3>::zeros(), 0.0);
-        run_3d(
-            &tank,
-            spacing,
-            (tilt, pivot),
-            (1.2, 2.2),
-            |(_, dt), _, _, moment| {
-                moment_sum += moment * dt;
-                span += dt;
-            },
-        );
-        let got = moment_sum / span;
-        let held = tilt(2.0);
-        let rotation = held.rotation();
-        let up = rotation.transpose() * VecD::<3>::z();
-        let (sx, sy) = (-up.x / up.z, -up.y / up.z);
-        let centroid = VecD::<3>::new(
-            0.5 * l + sx * l * l / (12.0 * h),
-            0.5 * b + sy * b * b / (12.0 * h),
-            (h * h + (sx * l).powi(2) / 12.0 + (sy * b).powi(2) / 12.0) / (2.0 * h),
-        );
-        let weight = tank.density * l * b * h * tank.gravity;
-        let exact = (rotation * (centroid - pivot)).cross(&VecD::<3>::new(0.0, 0.0, -weight));
-        let err = (got - exact).norm() / exact.norm();
-        println!(
-            "moment {got:?} N m vs {exact:?} N m: {:.2} % off",
-            100.0 * err
-        );
-        assert!(err < 0.05, "{got:?} against {exact:?}");
     }
 }

@@ -188,8 +188,12 @@ pub fn trace(
             .advance_to(t, &roll)
             .map_err(|e| format!("t = {t:.3} s: {e}"))?;
         if t > from + 1e-9 {
-            let (p_max, p_mean, force, moment) =
-                (r.sensor_max[0], r.sensor_mean[0], r.force, r.moment);
+            let (p_max, p_mean, force, moment) = (
+                r.sensor_max[0],
+                r.sensor_mean[0],
+                r.force,
+                r.planar_moment(),
+            );
             out.push(TraceSample {
                 t,
                 p_max,

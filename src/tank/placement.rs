@@ -6,9 +6,11 @@
 //! `a + (dW/dt + W W) R (q - pivot)`, with v and a the pivot's velocity and acceleration and
 //! W = (dR/dt) R^T the angular velocity as a skew matrix (W r = omega x r in 3D). One form for
 //! both dimensions: 2D kinematics ([`TankKinematics`]) and six-degree-of-freedom kinematics
-//! ([`SixDofKinematics`](super::six_dof::SixDofKinematics)) each give one.
+//! ([`SixDofKinematics`]) each give one.
 
+use super::Vec2;
 use super::kinematics::TankKinematics;
+use super::six_dof::SixDofKinematics;
 use nalgebra::{SMatrix, SVector};
 
 /// A D-dimensional vector.
@@ -99,6 +101,123 @@ pub fn axial(m: &MatD<3>) -> VecD<3> {
 #[inline]
 pub fn skew(w: VecD<3>) -> MatD<3> {
     MatD::<3>::new(0.0, -w.z, w.y, w.z, 0.0, -w.x, -w.y, w.x, 0.0)
+}
+
+/// Gravity's acceleration `g` along -z, the last axis.
+pub fn down<const D: usize>(g: f64) -> VecD<D> {
+    let mut v = VecD::<D>::zeros();
+    v[D - 1] = -g;
+    v
+}
+
+/// A section-plane point (x, z) in D dimensions: (x, z) in 2D, (x, y, z) in 3D.
+pub fn from_section<const D: usize>(q: Vec2, y: f64) -> VecD<D> {
+    let mut v = VecD::<D>::zeros();
+    v[0] = q.x;
+    v[D - 1] = q.y;
+    if D == 3 {
+        v[1] = y;
+    }
+    v
+}
+
+/// The section-plane coordinates (x, z) of a D-dimensional point.
+pub fn in_section<const D: usize>(q: VecD<D>) -> Vec2 {
+    Vec2::new(q[0], q[D - 1])
+}
+
+/// The tank's kinematics at one instant in D dimensions, as a solver reads it: the 2D section's
+/// ([`TankKinematics`]) or six degrees of freedom's
+/// ([`SixDofKinematics`]). Points are tank-frame positions,
+/// `pivot` the point the tank rotates about (tank frame).
+pub trait Kinematics<const D: usize>: Copy + std::fmt::Debug + PartialEq + Send + Sync {
+    /// The tank at rest at its zero pose.
+    const AT_REST: Self;
+
+    fn is_finite(&self) -> bool;
+
+    /// Where the tank frame is and how it moves.
+    fn placement(&self, pivot: VecD<D>) -> Placement<D>;
+
+    /// Inertial position of the tank-frame point `q`.
+    fn to_inertial(&self, q: VecD<D>, pivot: VecD<D>) -> VecD<D>;
+
+    /// Tank-frame position of the inertial point `p`.
+    fn to_tank(&self, p: VecD<D>, pivot: VecD<D>) -> VecD<D>;
+
+    /// Inertial velocity of the tank's material point at tank-frame `q`.
+    fn velocity_of(&self, q: VecD<D>, pivot: VecD<D>) -> VecD<D>;
+
+    /// Inertial acceleration of the tank's material point at tank-frame `q`.
+    fn acceleration_of(&self, q: VecD<D>, pivot: VecD<D>) -> VecD<D>;
+
+    /// Rotates an inertial vector into the tank frame.
+    fn rotate_to_tank(&self, v: VecD<D>) -> VecD<D>;
+}
+
+/// The 2D kinematics' own arithmetic (the placement's gives the same points to rounding).
+impl Kinematics<2> for TankKinematics {
+    const AT_REST: Self = TankKinematics::AT_REST;
+
+    fn is_finite(&self) -> bool {
+        TankKinematics::is_finite(self)
+    }
+
+    fn placement(&self, pivot: VecD<2>) -> Placement<2> {
+        TankKinematics::placement(self, pivot)
+    }
+
+    fn to_inertial(&self, q: VecD<2>, pivot: VecD<2>) -> VecD<2> {
+        TankKinematics::to_inertial(self, q, pivot)
+    }
+
+    fn to_tank(&self, p: VecD<2>, pivot: VecD<2>) -> VecD<2> {
+        TankKinematics::to_tank(self, p, pivot)
+    }
+
+    fn velocity_of(&self, q: VecD<2>, pivot: VecD<2>) -> VecD<2> {
+        TankKinematics::velocity_of(self, q, pivot)
+    }
+
+    fn acceleration_of(&self, q: VecD<2>, pivot: VecD<2>) -> VecD<2> {
+        TankKinematics::acceleration_of(self, q, pivot)
+    }
+
+    fn rotate_to_tank(&self, v: VecD<2>) -> VecD<2> {
+        TankKinematics::rotate_to_tank(self, v)
+    }
+}
+
+impl Kinematics<3> for SixDofKinematics {
+    const AT_REST: Self = SixDofKinematics::AT_REST;
+
+    fn is_finite(&self) -> bool {
+        SixDofKinematics::is_finite(self)
+    }
+
+    fn placement(&self, pivot: VecD<3>) -> Placement<3> {
+        SixDofKinematics::placement(self, pivot)
+    }
+
+    fn to_inertial(&self, q: VecD<3>, pivot: VecD<3>) -> VecD<3> {
+        self.placement(pivot).to_inertial(q)
+    }
+
+    fn to_tank(&self, p: VecD<3>, pivot: VecD<3>) -> VecD<3> {
+        self.placement(pivot).to_tank(p)
+    }
+
+    fn velocity_of(&self, q: VecD<3>, pivot: VecD<3>) -> VecD<3> {
+        self.placement(pivot).velocity_of(q)
+    }
+
+    fn acceleration_of(&self, q: VecD<3>, pivot: VecD<3>) -> VecD<3> {
+        self.placement(pivot).acceleration_of(q)
+    }
+
+    fn rotate_to_tank(&self, v: VecD<3>) -> VecD<3> {
+        self.rotation().transpose() * v
+    }
 }
 
 impl TankKinematics {

@@ -1,0 +1,185 @@
+//! The 3D tank (`Solver3d`: the section extruded across the breadth, six degrees of freedom)
+//! against hydrostatics and symmetry: a box at rest holds rho g (h - z) on every wetted face and
+//! weighs its fluid; a square tank yawing about its centre feels no horizontal force; a tank held
+//! rolled and pitched together carries the moment of its weight at the level liquid's centroid.
+
+use mps_tank::mps::kinematics::{Harmonic, TankMotion, smooth_ramp};
+use mps_tank::mps::{SceneConfig, Solver3d, SolverSettings};
+use mps_tank::tank::Vec2;
+use mps_tank::tank::placement::VecD;
+use mps_tank::tank::six_dof::{SixDofKinematics, SixDofPose};
+use std::collections::{BTreeMap, BTreeSet};
+
+/// A box tank of `size` (length, breadth, height) filled to `depth`, no sensors or gauges,
+/// rotating about the bottom's centre.
+fn box_tank([length, breadth, height]: [f64; 3], depth: f64) -> SceneConfig {
+    SceneConfig {
+        tank_length: length,
+        tank_breadth: breadth,
+        tank_height: height,
+        fluid_depth: depth,
+        pivot: Vec2::new(0.5 * length, 0.0),
+        sensors: Vec::new(),
+        gauges: Vec::new(),
+        ..Default::default()
+    }
+}
+
+fn solver(scene: SceneConfig, spacing: f64) -> Solver3d {
+    let settings = SolverSettings {
+        spacing,
+        threads: 2,
+        ..Default::default()
+    };
+    Solver3d::new_3d(scene, settings).expect("a valid 3D scene")
+}
+
+/// The wall layer's time-mean pressure on each of the five wetted faces, row by row up to half
+/// the depth, against the compressible liquid's rho g (h - z) at the wall surface (on the floor,
+/// extrapolated through the half spacing behind it), and the force on the tank against the
+/// fluid's weight, over 0.3-0.6 s from the hydrostatic start.
+#[test]
+fn a_box_at_rest_holds_the_hydrostatic_pressure_on_every_face_and_weighs_its_fluid() {
+    let scene = box_tank([0.2, 0.1, 0.25], 0.15);
+    let (rho, g, h) = (scene.density, scene.gravity, scene.fluid_depth);
+    let mut s = solver(scene, 0.01);
+    let dz = s.layout().dz;
+    let weight = s.fluid_mass() * g;
+    assert!((s.particle_mass() * s.particles().n_fluid as f64 - s.fluid_mass()).abs() < 1e-9);
+    s.advance_to(0.3, &|_| SixDofKinematics::AT_REST).unwrap();
+    // Per (face, row of the wall lattice): the pressure summed over samples and particles.
+    let mut faces: BTreeMap<(u32, i64), (f64, usize)> = BTreeMap::new();
+    let (mut impulse, mut span) = (VecD::<3>::zeros(), 0.0);
+    let step = 0.005;
+    for k in 1..=60 {
+        let r = s
+            .advance_to(0.3 + k as f64 * step, &|_| SixDofKinematics::AT_REST)
+            .unwrap();
+        impulse += r.force * step;
+        span += step;
+        let p = s.particles();
+        for i in p.n_fluid..p.n_active() {
+            let patch = p.wall_patch[i - p.n_fluid];
+            let z = p.home(i).z;
+            if patch.length > 0.0 && z < 0.5 * h {
+                let row = (z / dz).floor() as i64;
+                let sum = faces.entry((patch.edge, row)).or_default();
+                *sum = (sum.0 + p.pressure[i], sum.1 + 1);
+            }
+        }
+    }
+    let alpha = s.settings().scheme.effective_compressibility(rho);
+    let hydrostatic = |z: f64| rho * g * (h - z - alpha * rho * g * (h * z - 0.5 * z * z));
+    let mut wetted = BTreeSet::new();
+    for ((face, row), (sum, n)) in faces {
+        let z = (row as f64 + 0.5) * dz;
+        let (got, exact) = if row < 0 {
+            (sum / n as f64 - rho * g * dz * 0.5, hydrostatic(0.0))
+        } else {
+            (sum / n as f64, hydrostatic(z))
+        };
+        let err = (got - exact) / exact;
+        println!(
+            "face {face} at z {z:+.3} m: {got:.1} Pa vs {exact:.1} Pa ({:+.2} %)",
+            100.0 * err
+        );
+        assert!(err.abs() < 0.03, "face {face}, z {z}: {got} vs {exact}");
+        wetted.insert(face);
+    }
+    assert_eq!(
+        wetted.len(),
+        5,
+        "the floor, two side walls and two end walls"
+    );
+    let force = impulse / span;
+    println!("force {force:?} N vs weight {weight:.3} N");
+    assert!(
+        (force.z + weight).abs() < 0.01 * weight,
+        "{force:?} vs {weight}"
+    );
+    assert!(force.xy().norm() < 0.01 * weight, "{force:?}");
+}
+
+/// A square tank yawing 0.3 rad at 1 Hz about its vertical centre line: by its symmetry the
+/// liquid's centre of mass stays on the axis, so the tank feels no horizontal force; each 50 ms
+/// mean (a co-simulation step) stays within 1 % of the weight.
+#[test]
+fn a_square_tank_yawing_about_its_centre_feels_no_horizontal_force() {
+    let mut s = solver(box_tank([0.2, 0.2, 0.2], 0.1), 0.02);
+    let weight = s.fluid_mass() * s.scene().gravity;
+    let yaw = Harmonic {
+        amplitude: SixDofPose::new([0.0, 0.0, 0.0, 0.0, 0.0, 0.3]),
+        omega: 2.0 * std::f64::consts::PI,
+        ramp: 0.5,
+    };
+    let (mut horizontal, mut yaw_moment) = (0.0f64, 0.0f64);
+    for k in 1..=30 {
+        let r = s.advance_to(0.05 * k as f64, &yaw).unwrap();
+        horizontal = horizontal.max(r.force.xy().norm());
+        yaw_moment = yaw_moment.max(r.moment_vector().z.abs());
+    }
+    println!(
+        "largest 50 ms horizontal force {horizontal:.2e} N ({:.3} % of the weight); largest \
+         yaw moment {yaw_moment:.4} N m",
+        100.0 * horizontal / weight
+    );
+    assert!(
+        horizontal < 0.01 * weight,
+        "{horizontal} N against {weight} N"
+    );
+    assert!(yaw_moment > 0.0, "the yawing walls push the liquid round");
+}
+
+/// A tank rolled 0.1 rad and pitched 0.08 rad together and held: once the liquid has settled,
+/// its moment about the pivot is its weight at its centroid, the box's liquid below a level
+/// surface (a tank-frame plane of slopes a, b through the fill depth h: the centroid lies
+/// a L^2 / 12 h and b B^2 / 12 h off the centre, at (h^2 + a^2 L^2 / 12 + b^2 B^2 / 12) / 2 h).
+#[test]
+fn a_tank_held_rolled_and_pitched_carries_the_hydrostatic_moment() {
+    let (l, b, h) = (0.2, 0.16, 0.1);
+    let mut s = solver(box_tank([l, b, 0.2], h), 0.02);
+    let (roll, pitch, ramp) = (0.1, 0.08, 1.0);
+    let tilt = move |t: f64| {
+        let (e, de, dde) = smooth_ramp(t, ramp);
+        let at = |k: f64| SixDofPose::new([0.0, 0.0, 0.0, roll * k, pitch * k, 0.0]);
+        SixDofKinematics {
+            pose: at(e),
+            velocity: at(de),
+            acceleration: at(dde),
+        }
+    };
+    s.advance_to(1.2, &tilt).unwrap();
+    let got = s.advance_to(2.2, &tilt).unwrap().moment_vector();
+    let held = tilt.kinematics(2.0);
+    let rotation = held.rotation();
+    let up = rotation.transpose() * VecD::<3>::z();
+    let (sx, sy) = (-up.x / up.z, -up.y / up.z);
+    let centroid = VecD::<3>::new(
+        0.5 * l + sx * l * l / (12.0 * h),
+        0.5 * b + sy * b * b / (12.0 * h),
+        (h * h + (sx * l).powi(2) / 12.0 + (sy * b).powi(2) / 12.0) / (2.0 * h),
+    );
+    let weight = s.fluid_mass() * s.scene().gravity;
+    let exact = (rotation * (centroid - s.pivot())).cross(&VecD::<3>::new(0.0, 0.0, -weight));
+    let err = (got - exact).norm() / exact.norm();
+    println!(
+        "moment {got:?} N m vs {exact:?} N m: {:.2} % off",
+        100.0 * err
+    );
+    assert!(err < 0.05, "{got:?} against {exact:?}");
+}
+
+/// A 3D scene refuses what it cannot place yet, by name.
+#[test]
+fn a_3d_scene_with_sensors_is_refused_by_name() {
+    let scene = SceneConfig {
+        gauges: Vec::new(),
+        ..box_tank([0.2, 0.1, 0.2], 0.1)
+    };
+    let with_sensors = SceneConfig {
+        sensors: vec![Vec2::new(0.0, 0.05)],
+        ..scene
+    };
+    let err = Solver3d::new_3d(with_sensors, SolverSettings::default()).unwrap_err();
+    assert_eq!(err.parameter, "tank.sensors");
+}
