@@ -183,3 +183,109 @@ fn a_3d_scene_with_sensors_is_refused_by_name() {
     let err = Solver3d::new_3d(with_sensors, SolverSettings::default()).unwrap_err();
     assert_eq!(err.parameter, "tank.sensors");
 }
+
+/// The free oscillations of modes (1, 0) (along the length) and (0, 1) (across the breadth) of
+/// a box with L != B after one resonant burst along each axis at once (linear modes do not
+/// couple): the period of the liquid's centre of mass along each axis against linear theory,
+/// omega^2 = g k tanh(k h), k = pi / L and pi / B; each with its damping ratio.
+fn mode_periods(spacing: f64) -> [(f64, f64, f64); 2] {
+    use mps_tank::study::signal;
+    use mps_tank::study::validation::ResonantBurst;
+    let (l, b, h) = (0.4, 0.25, 0.15);
+    let mut s = solver(box_tank([l, b, 0.3], h), spacing);
+    let g = s.scene().gravity;
+    let exact = [l, b].map(|width| {
+        let k = std::f64::consts::PI / width;
+        2.0 * std::f64::consts::PI / (g * k * (k * h).tanh()).sqrt()
+    });
+    let duration = 3.0 * exact[0];
+    let bursts = exact.map(|period| ResonantBurst {
+        amplitude: 0.012,
+        omega: 2.0 * std::f64::consts::PI / period,
+        duration,
+    });
+    let sway = move |t: f64| {
+        let [x, y] = bursts.map(|burst| burst.kinematics(t));
+        let both = |x: f64, y: f64| SixDofPose::new([x, y, 0.0, 0.0, 0.0, 0.0]);
+        SixDofKinematics {
+            pose: both(x.pose.x, y.pose.x),
+            velocity: both(x.velocity.x, y.velocity.x),
+            acceleration: both(x.acceleration.x, y.acceleration.x),
+        }
+    };
+    let (mut ts, mut centre) = (Vec::new(), [Vec::new(), Vec::new()]);
+    let end = duration + 3.0 * exact[0];
+    let mut t = 0.0;
+    while t < end - 1e-9 {
+        t += 0.01;
+        s.advance_to(t, &sway).unwrap();
+        if t > duration {
+            let p = s.particles();
+            let at = s.kinematics().placement(s.pivot());
+            let fluid = &p.position[..p.n_fluid];
+            let sum = fluid.iter().map(|&q| at.to_tank(q)).sum::<VecD<3>>();
+            ts.push(t);
+            for (axis, c) in centre.iter_mut().enumerate() {
+                c.push(sum[axis] / fluid.len() as f64);
+            }
+        }
+    }
+    [0, 1].map(|axis| {
+        let coarse = signal::fit_damped_coarse(&ts, &centre[axis], exact[axis]);
+        let fit = signal::refine_damped(&ts, &centre[axis], coarse, exact[axis]);
+        (fit.period, fit.damping_ratio(), exact[axis])
+    })
+}
+
+#[test]
+fn the_first_modes_along_the_length_and_across_the_breadth_have_linear_theorys_periods() {
+    let periods = mode_periods(0.02);
+    for ((period, damping, exact), name) in periods.into_iter().zip(["(1, 0)", "(0, 1)"]) {
+        let err = (period - exact) / exact;
+        println!(
+            "mode {name}: {period:.4} s vs linear theory {exact:.4} s ({:+.2} %), damping ratio \
+             {damping:.3}",
+            100.0 * err
+        );
+        assert!(err.abs() < 0.03, "mode {name}: {period} s vs {exact} s");
+    }
+}
+
+/// Martin & Moyce's dam break (a column a wide and 2a high, a = 0.2 m, at a / 20 as in 2D) spanning
+/// a breadth of three spacings: the surge front and the residual column height within the 2D
+/// test's bounds (front RMS 10 % after a time shift of at most 0.5 T, height 0.05).
+#[test]
+fn a_column_spanning_the_breadth_breaks_as_martin_and_moyce_measured() {
+    use mps_tank::study::martin_moyce;
+    let (a, spacing) = (0.2, 0.01);
+    let scene = SceneConfig {
+        tank_breadth: 3.0 * spacing,
+        ..martin_moyce::scene(a)
+    };
+    let g = scene.gravity;
+    let mut s = solver(scene, spacing);
+    let (mut front, mut height) = (Vec::new(), Vec::new());
+    let mut t = 0.0;
+    while t < 0.40 {
+        t += 0.004;
+        s.advance_to(t, &|_| SixDofKinematics::AT_REST).unwrap();
+        let p = s.particles();
+        let section: Vec<Vec2> = p.position[..p.n_fluid]
+            .iter()
+            .map(|q| Vec2::new(q.x, q.z))
+            .collect();
+        let (f, h) = martin_moyce::front_and_height(&section, t, a, spacing, g);
+        front.push(f);
+        height.push(h);
+    }
+    let (rms, shift) =
+        martin_moyce::front_rms_best_shift(&front, &martin_moyce::experiment_front());
+    let height_error = martin_moyce::height_max_error(&height, &martin_moyce::experiment_height());
+    println!(
+        "3D column: front RMS error {:.2} % after shift {shift:+.2} in T; residual-height error \
+         {height_error:.3}",
+        100.0 * rms
+    );
+    assert!(rms <= 0.10, "front RMS {rms}");
+    assert!(height_error <= 0.05, "height error {height_error}");
+}

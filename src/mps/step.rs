@@ -499,10 +499,12 @@ impl<const D: usize> StepContext<'_, D> {
             self.settings.ppe_tolerance,
             self.settings.ppe_max_iterations,
         );
-        let multigrid = matches!(
-            self.settings.preconditioner,
-            Preconditioner::Multigrid | Preconditioner::Auto
-        );
+        // Auto: the kept multigrid in 2D, Jacobi in 3D (`Preconditioner::Auto`).
+        let kind = match self.settings.preconditioner {
+            Preconditioner::Auto if D == 3 => Preconditioner::Jacobi,
+            kind => kind,
+        };
+        let multigrid = matches!(kind, Preconditioner::Multigrid | Preconditioner::Auto);
         let n_a = self.particles.n_active();
         let (solve, kept) = if multigrid {
             let kept = self.ppe_multigrid.filter(|m| !m.is_stale(n_a));
@@ -510,7 +512,6 @@ impl<const D: usize> StepContext<'_, D> {
                 FrozenMultigrid::solve_building_next(kept, system, rhs, &mut x, tolerance, max_it);
             (solve, Some(mg))
         } else {
-            let kind = self.settings.preconditioner;
             let solve = pcg::solve(&system.matrix, rhs, &mut x, tolerance, max_it, kind);
             (solve, None)
         };
