@@ -38,10 +38,27 @@ fn solver(scene: SceneConfig, spacing: f64) -> Solver3d {
 /// the depth, against the compressible liquid's rho g (h - z) at the wall surface (on the floor,
 /// extrapolated through the half spacing behind it), and the force on the tank against the
 /// fluid's weight, over 0.3-0.6 s from the hydrostatic start.
+///
+/// Five sensors of 20 mm square faces, one on each wetted face (the floor at mid-length, the end
+/// walls x = 0 and L and the side walls y = 0 and B at z = 50 mm), read the same pressure at the
+/// wall surface: the sensor's time mean within the same 3 %.
 #[test]
 fn a_box_at_rest_holds_the_hydrostatic_pressure_on_every_face_and_weighs_its_fluid() {
-    let scene = box_tank([0.2, 0.1, 0.25], 0.15);
+    let (l, b) = (0.2, 0.1);
+    let scene = SceneConfig {
+        sensors: vec![
+            Vec2::new(0.1, 0.0),
+            Vec2::new(0.0, 0.05),
+            Vec2::new(l, 0.05),
+            Vec2::new(0.1, 0.05),
+            Vec2::new(0.1, 0.05),
+        ],
+        sensor_breadth: vec![0.03, 0.05, 0.05, 0.0, b],
+        sensor_sizes: vec![0.02; 5],
+        ..box_tank([l, b, 0.25], 0.15)
+    };
     let (rho, g, h) = (scene.density, scene.gravity, scene.fluid_depth);
+    let sensor_z: Vec<f64> = scene.sensors.iter().map(|p| p.y).collect();
     let mut s = solver(scene, 0.01);
     let dz = s.layout().dz;
     let weight = s.fluid_mass() * g;
@@ -50,6 +67,7 @@ fn a_box_at_rest_holds_the_hydrostatic_pressure_on_every_face_and_weighs_its_flu
     // Per (face, row of the wall lattice): the pressure summed over samples and particles.
     let mut faces: BTreeMap<(u32, i64), (f64, usize)> = BTreeMap::new();
     let (mut impulse, mut span) = (VecD::<3>::zeros(), 0.0);
+    let mut sensor_sum = vec![0.0; sensor_z.len()];
     let step = 0.005;
     for k in 1..=60 {
         let r = s
@@ -57,6 +75,9 @@ fn a_box_at_rest_holds_the_hydrostatic_pressure_on_every_face_and_weighs_its_flu
             .unwrap();
         impulse += r.force * step;
         span += step;
+        for (sum, p) in sensor_sum.iter_mut().zip(&r.sensor_mean) {
+            *sum += p * step;
+        }
         let p = s.particles();
         for i in p.n_fluid..p.n_active() {
             let patch = p.wall_patch[i - p.n_fluid];
@@ -91,6 +112,15 @@ fn a_box_at_rest_holds_the_hydrostatic_pressure_on_every_face_and_weighs_its_flu
         5,
         "the floor, two side walls and two end walls"
     );
+    for (k, (sum, z)) in sensor_sum.iter().zip(&sensor_z).enumerate() {
+        let (got, exact) = (sum / span, hydrostatic(*z));
+        let err = (got - exact) / exact;
+        println!(
+            "sensor {k} at z {z:.3} m: {got:.1} Pa vs {exact:.1} Pa ({:+.2} %)",
+            100.0 * err
+        );
+        assert!(err.abs() < 0.03, "sensor {k}: {got} vs {exact}");
+    }
     let force = impulse / span;
     println!("force {force:?} N vs weight {weight:.3} N");
     assert!(
@@ -169,19 +199,43 @@ fn a_tank_held_rolled_and_pitched_carries_the_hydrostatic_moment() {
     assert!(err < 0.05, "{got:?} against {exact:?}");
 }
 
-/// A 3D scene refuses what it cannot place yet, by name.
+/// Round faces read the hydrostatic start as square ones do, a point on no face and gauges (not
+/// placed in 3D yet) are refused by name.
 #[test]
-fn a_3d_scene_with_sensors_is_refused_by_name() {
-    let scene = SceneConfig {
-        gauges: Vec::new(),
-        ..box_tank([0.2, 0.1, 0.2], 0.1)
+fn round_sensor_faces_read_as_square_ones_and_bad_sensors_are_refused() {
+    use mps_tank::tank::SensorFace;
+    let (l, b) = (0.2, 0.12);
+    let square = SceneConfig {
+        sensors: vec![Vec2::new(0.0, 0.03), Vec2::new(0.08, 0.04)],
+        sensor_breadth: vec![0.06, 0.0],
+        sensor_sizes: vec![0.025; 2],
+        ..box_tank([l, b, 0.2], 0.1)
     };
-    let with_sensors = SceneConfig {
-        sensors: vec![Vec2::new(0.0, 0.05)],
-        ..scene
+    let round = SceneConfig {
+        sensor_face: SensorFace::Round,
+        ..square.clone()
     };
-    let err = Solver3d::new_3d(with_sensors, SolverSettings::default()).unwrap_err();
-    assert_eq!(err.parameter, "tank.sensors");
+    let read = |scene: SceneConfig| solver(scene, 0.01).last_report().sensor_mean.clone();
+    let (sq, ro) = (read(square.clone()), read(round));
+    for (k, (a, b)) in sq.iter().zip(&ro).enumerate() {
+        println!("sensor {k}: square {a:.1} Pa, round {b:.1} Pa");
+        assert!((a - b).abs() < 0.005 * a, "sensor {k}: {a} vs {b}");
+    }
+    let floating = SceneConfig {
+        sensor_breadth: vec![0.06, 0.05],
+        ..square.clone()
+    };
+    let settings = SolverSettings::default();
+    let err = Solver3d::new_3d(floating, settings).unwrap_err();
+    assert_eq!(err.parameter, "sensor[2]", "{err:?}");
+    let gauged = SceneConfig {
+        gauges: vec![0.1],
+        ..square
+    };
+    assert_eq!(
+        Solver3d::new_3d(gauged, settings).unwrap_err().parameter,
+        "tank.gauges"
+    );
 }
 
 /// The free oscillations of modes (1, 0) (along the length) and (0, 1) (across the breadth) of

@@ -18,8 +18,9 @@
 
 use super::Vec2;
 use super::particles::Particles;
-use super::scene::{ParticleLayout, SceneConfig, Wall};
+use super::scene::{ParticleLayout, SceneConfig, SceneError, Wall};
 use crate::tank::Outline;
+use crate::tank::SensorFace;
 use crate::tank::placement::{Kinematics, VecD, down};
 
 /// One sensor: where it is and which wall particles it reads.
@@ -177,6 +178,125 @@ impl Sensor {
                 .collect(),
         }
     }
+}
+
+/// Samples per axis of a round face's average (a 24 x 24 grid over its bounding square).
+const ROUND_SAMPLES: usize = 24;
+
+impl Sensor<3> {
+    /// The sensors of a 3D tank: sensor k at (x, y_k, z), with (x, z) the scene's point and y_k
+    /// its `sensor_breadth` entry (B / 2 where there is none), on the wetted face whose surface
+    /// passes nearest; it reads the wall-layer particles of that face under a square or round
+    /// face of the scene's size (one lattice step along each of the face's axes where none is
+    /// given), each weighted by the mean of its bilinear hat over the face. `dy` is the
+    /// breadth's spacing. A point no wetted face passes within one spacing of is refused.
+    pub fn place_all_3d(
+        scene: &SceneConfig,
+        layout: &ParticleLayout,
+        dy: f64,
+        particles: &Particles<3>,
+    ) -> Result<Vec<Self>, SceneError> {
+        let p = particles;
+        let faces: Vec<(usize, VecD<3>)> = (p.n_fluid..p.n_active())
+            .filter(|&i| p.wall_patch[i - p.n_fluid].length > 0.0)
+            .map(|i| {
+                let (patch, normal) = (p.wall_patch[i - p.n_fluid], p.wall_normal[i - p.n_fluid]);
+                (i, p.home(i) - normal * patch.depth)
+            })
+            .collect();
+        let mut sensors = Vec::new();
+        for (k, at) in scene.sensors.iter().enumerate() {
+            let y = scene.sensor_breadth.get(k).copied();
+            let y = y.unwrap_or(0.5 * scene.tank_breadth);
+            let point = VecD::<3>::new(at.x, y, at.y);
+            let Some(&(nearest, surface)) = faces.iter().min_by(|a, b| {
+                let d = |f: &(usize, VecD<3>)| (f.1 - point).norm();
+                d(a).total_cmp(&d(b))
+            }) else {
+                continue;
+            };
+            if (surface - point).norm() > layout.l0 || !y.is_finite() {
+                return Err(SceneError {
+                    parameter: format!("sensor[{}]", k + 1),
+                    message: format!(
+                        "({}, {y}, {}) lies on no wetted face of the 3D tank (y across the \
+                         breadth, 0 to {})",
+                        at.x, at.y, scene.tank_breadth
+                    ),
+                });
+            }
+            let normal = p.wall_normal[nearest - p.n_fluid];
+            let point = point - normal * (point - surface).dot(&normal);
+            // The face's axes and the wall lattice's steps along them.
+            let (axes, steps) = if normal.y.abs() > 0.5 {
+                ([VecD::<3>::x(), VecD::<3>::z()], [layout.dx, layout.dz])
+            } else {
+                let along = normal.cross(&VecD::<3>::y()).normalize();
+                let share = p.wall_patch[nearest - p.n_fluid].length / dy;
+                ([VecD::<3>::y(), along], [dy, share])
+            };
+            let width = match scene.sensor_sizes.get(k) {
+                Some(&size) if size > 0.0 => [size; 2],
+                _ => steps,
+            };
+            let weight = |offset: [f64; 2]| match scene.sensor_face {
+                SensorFace::Square => {
+                    face_weight(offset[0], steps[0], width[0])
+                        * face_weight(offset[1], steps[1], width[1])
+                }
+                SensorFace::Round => round_face_weight(offset, steps, width[0]),
+            };
+            let mut taps = Vec::new();
+            let mut tap_depth = Vec::new();
+            for &(i, s) in &faces {
+                let on_plane = (s - point).dot(&normal).abs() < 0.5 * layout.l0;
+                if p.wall_normal[i - p.n_fluid].dot(&normal) < 0.999 || !on_plane {
+                    continue;
+                }
+                let w = weight(axes.map(|a| (s - point).dot(&a)));
+                if w > 0.0 {
+                    taps.push((i as u32, w));
+                    tap_depth.push((p.home(i) - point).dot(&normal));
+                }
+            }
+            let total: f64 = taps.iter().map(|t| t.1).sum();
+            taps.iter_mut().for_each(|t| t.1 /= total);
+            let depth = p.wall_patch[nearest - p.n_fluid].depth;
+            if tap_depth
+                .iter()
+                .all(|d| (d - depth).abs() < 1e-9 * layout.l0)
+            {
+                tap_depth.clear();
+            }
+            sensors.push(Sensor {
+                point,
+                normal,
+                depth,
+                taps,
+                tap_depth,
+            });
+        }
+        Ok(sensors)
+    }
+}
+
+/// The mean over a round face of `diameter` of the bilinear hat of a wall particle at `offset`
+/// from its centre, with lattice `steps` along the face's two axes.
+fn round_face_weight(offset: [f64; 2], steps: [f64; 2], diameter: f64) -> f64 {
+    let r = 0.5 * diameter;
+    let hat = |u: f64, h: f64| (1.0 - u.abs() / h).max(0.0);
+    let (mut sum, mut inside) = (0.0, 0usize);
+    for a in 0..ROUND_SAMPLES {
+        for b in 0..ROUND_SAMPLES {
+            let at = |c: usize| r * (2.0 * (c as f64 + 0.5) / ROUND_SAMPLES as f64 - 1.0);
+            let (u, v) = (at(a), at(b));
+            if u * u + v * v <= r * r {
+                inside += 1;
+                sum += hat(offset[0] - u, steps[0]) * hat(offset[1] - v, steps[1]);
+            }
+        }
+    }
+    sum / inside.max(1) as f64
 }
 
 impl<const D: usize> Sensor<D> {

@@ -257,23 +257,24 @@ impl Solver3d {
     /// Builds the 3D scene at rest at t = 0 with hydrostatic initial pressure: the section
     /// (any shape, with its internals) extruded across `tank_breadth` and closed by two end
     /// walls ([`prism`]); the kernel's spacing l0 = (dx dy dz)^(1/3). The pivot lies on the
-    /// breadth's centre line, (pivot.x, B / 2, pivot.z). Sensors and gauges are not placed in
-    /// 3D yet: a scene with any is refused.
+    /// breadth's centre line, (pivot.x, B / 2, pivot.z). Sensors sit on any wetted face
+    /// (`Sensor::place_all_3d`); gauges are not placed in 3D yet: a scene with any is refused.
     pub fn new_3d(scene: SceneConfig, settings: SolverSettings) -> Result<Self, SceneError> {
-        let filled = ParticleScene::new(&scene, settings.spacing);
-        validate(&scene, &filled, &settings)?;
-        for (what, given) in [
-            ("tank.sensors", scene.sensors.len()),
-            ("tank.gauges", scene.gauges.len()),
-        ] {
-            if given > 0 {
-                return Err(SceneError {
-                    parameter: what.into(),
-                    message: format!(
-                        "{given} given, but the 3D tank places none yet: give an empty list"
-                    ),
-                });
-            }
+        // The section's checks; the sensors' are the faces' (an end wall's lie inside it).
+        let section_only = SceneConfig {
+            sensors: Vec::new(),
+            ..scene.clone()
+        };
+        let filled = ParticleScene::new(&section_only, settings.spacing);
+        validate(&section_only, &filled, &settings)?;
+        if !scene.gauges.is_empty() {
+            return Err(SceneError {
+                parameter: "tank.gauges".into(),
+                message: format!(
+                    "{} given, but the 3D tank places none yet: give an empty list",
+                    scene.gauges.len()
+                ),
+            });
         }
         let mut layout = filled.layout();
         let section = scene
@@ -290,12 +291,13 @@ impl Solver3d {
         let mut carried = lattice_fluid(&section_points, &layout, &scene);
         carried.mass *= dy / scene.tank_breadth;
         carried.inertia *= dy / scene.tank_breadth;
+        let sensors = Sensor::place_all_3d(&scene, &layout, dy, &particles)?;
         Self::at_rest(
             scene,
             settings,
             (layout, particles),
             (outline, carried),
-            Vec::new(),
+            sensors,
         )
     }
 }

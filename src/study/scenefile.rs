@@ -232,6 +232,8 @@ impl Study {
                 None => default_probes::sensors(f.tank.length, f.tank.height),
             },
             sensor_sizes: f.sensors.iter().flatten().map(|p| p.size).collect(),
+            sensor_breadth: Vec::new(),
+            sensor_face: Default::default(),
             gauges: f
                 .gauges
                 .clone()

@@ -74,11 +74,25 @@ pub struct SceneConfig {
     /// Size of each sensor's face along its wall \[m\] (a transducer's diameter), by sensor
     /// index; a missing entry or 0 means one wall spacing (`mps::sensor`).
     pub sensor_sizes: Vec<f64>,
+    /// Each sensor's place across the breadth, y \[m\], by sensor index (the 3D tank only; a
+    /// missing entry means the centre line, B / 2). A sensor at y = 0 or B with (x, z) inside
+    /// the section sits on an end wall.
+    pub sensor_breadth: Vec<f64>,
+    /// The shape of a 3D sensor's face, `sensor_sizes` its side or diameter.
+    pub sensor_face: SensorFace,
     /// Free-surface gauges: x positions in the tank frame.
     pub gauges: Vec<f64>,
     /// The section's shape and its internals (baffles, obstacles); the empty rectangle by
     /// default.
     pub geometry: TankGeometry,
+}
+
+/// The sensing area of a transducer on a 3D tank's face (in 2D a sensor's face is a segment).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum SensorFace {
+    #[default]
+    Square,
+    Round,
 }
 
 impl Default for SceneConfig {
@@ -96,6 +110,8 @@ impl Default for SceneConfig {
             pivot: Vec2::new(0.5, 0.0),
             sensors: vec![Vec2::new(0.0, 0.1), Vec2::new(1.0, 0.1)],
             sensor_sizes: vec![],
+            sensor_breadth: vec![],
+            sensor_face: SensorFace::Square,
             gauges: vec![0.05, 0.5, 0.95],
             geometry: TankGeometry::default(),
         }
