@@ -41,7 +41,8 @@ fn solver(scene: SceneConfig, spacing: f64) -> Solver3d {
 ///
 /// Five sensors of 20 mm square faces, one on each wetted face (the floor at mid-length, the end
 /// walls x = 0 and L and the side walls y = 0 and B at z = 50 mm), read the same pressure at the
-/// wall surface: the sensor's time mean within the same 3 %.
+/// wall surface: the sensor's time mean within the same 3 %. Two gauges at (x, y) read the fill
+/// depth within half a spacing.
 #[test]
 fn a_box_at_rest_holds_the_hydrostatic_pressure_on_every_face_and_weighs_its_fluid() {
     let (l, b) = (0.2, 0.1);
@@ -55,6 +56,8 @@ fn a_box_at_rest_holds_the_hydrostatic_pressure_on_every_face_and_weighs_its_flu
         ],
         sensor_breadth: vec![0.03, 0.05, 0.05, 0.0, b],
         sensor_sizes: vec![0.02; 5],
+        gauges: vec![0.1, 0.05],
+        gauge_breadth: vec![0.05, 0.03],
         ..box_tank([l, b, 0.25], 0.15)
     };
     let (rho, g, h) = (scene.density, scene.gravity, scene.fluid_depth);
@@ -120,6 +123,10 @@ fn a_box_at_rest_holds_the_hydrostatic_pressure_on_every_face_and_weighs_its_flu
             100.0 * err
         );
         assert!(err.abs() < 0.03, "sensor {k}: {got} vs {exact}");
+    }
+    for (k, level) in s.gauge_elevations().into_iter().enumerate() {
+        println!("gauge {k}: surface {level:.4} m vs fill {h} m");
+        assert!((level - h).abs() < 0.5 * dz, "gauge {k}: {level} m");
     }
     let force = impulse / span;
     println!("force {force:?} N vs weight {weight:.3} N");
@@ -199,8 +206,8 @@ fn a_tank_held_rolled_and_pitched_carries_the_hydrostatic_moment() {
     assert!(err < 0.05, "{got:?} against {exact:?}");
 }
 
-/// Round faces read the hydrostatic start as square ones do, a point on no face and gauges (not
-/// placed in 3D yet) are refused by name.
+/// Round faces read the hydrostatic start as square ones do; a sensor on no face and a gauge
+/// outside the breadth are refused by name.
 #[test]
 fn round_sensor_faces_read_as_square_ones_and_bad_sensors_are_refused() {
     use mps_tank::tank::SensorFace;
@@ -230,12 +237,11 @@ fn round_sensor_faces_read_as_square_ones_and_bad_sensors_are_refused() {
     assert_eq!(err.parameter, "sensor[2]", "{err:?}");
     let gauged = SceneConfig {
         gauges: vec![0.1],
+        gauge_breadth: vec![b + 0.01],
         ..square
     };
-    assert_eq!(
-        Solver3d::new_3d(gauged, settings).unwrap_err().parameter,
-        "tank.gauges"
-    );
+    let err = Solver3d::new_3d(gauged, settings).unwrap_err();
+    assert_eq!(err.parameter, "gauge[1].y");
 }
 
 /// The free oscillations of modes (1, 0) (along the length) and (0, 1) (across the breadth) of

@@ -4,7 +4,7 @@
 use super::Vec2;
 use super::solver::Solver;
 use crate::tank::Outline;
-use crate::tank::placement::{Kinematics, down, from_section, in_section};
+use crate::tank::placement::{Kinematics, VecD, down, from_section, in_section};
 
 /// One snapshot of everything measurable.
 #[derive(Clone, Debug, PartialEq)]
@@ -63,39 +63,10 @@ impl Solver {
         (f, m)
     }
 
-    /// Free-surface elevation at each gauge from the liquid column above it: every fluid
-    /// particle contributes l0^2 spread by a hat of half-width 2 l0 centred on the gauge, so the
-    /// reading is the local water height like a capacitance probe's, robust to particle disorder
-    /// (a single particle moves it by at most l0 / 2). In a shaped section the column stands on
-    /// the section's bottom at the gauge and around the internals it meets.
-    pub fn gauge_elevations(&self) -> Vec<f64> {
-        self.surface_elevations(&self.scene.gauges)
-    }
-
     /// Free-surface elevation at tank-frame positions `xs`, read as the gauges read it.
     pub fn surface_elevations(&self, xs: &[f64]) -> Vec<f64> {
-        let p = &self.particles;
-        let (kin, pivot, l0) = (&self.kinematics, self.scene.pivot, self.spacing());
-        let half = 2.0 * l0;
-        let tank: Vec<f64> = p.position[..p.n_fluid]
-            .iter()
-            .map(|x| kin.to_tank(*x, pivot).x)
-            .collect();
-        xs.iter()
-            .map(|&g| {
-                let column = tank
-                    .iter()
-                    .map(|&x| (1.0 - (x - g).abs() / half).max(0.0))
-                    .sum::<f64>()
-                    * l0
-                    * l0
-                    / half;
-                match &self.outline {
-                    Some(o) => o.level_above(g, column),
-                    None => column,
-                }
-            })
-            .collect()
+        let at: Vec<(f64, f64)> = xs.iter().map(|&x| (x, 0.0)).collect();
+        self.surface_elevations_at(&at)
     }
 
     /// Kinetic energy of the fluid in the inertial frame, for the tank's breadth \[J\].
@@ -181,5 +152,59 @@ impl<const D: usize, K: Kinematics<D>> Solver<D, K> {
             load[2] += arm.x * f.y - arm.y * f.x;
         }
         loads
+    }
+
+    /// Free-surface elevation at each gauge from the liquid column above it: every fluid
+    /// particle contributes its l0^2 (in 3D l0^3) spread by a hat of half-width 2 l0 centred on
+    /// the gauge (in 3D the product of hats along x and y), so the reading is the local water
+    /// height like a capacitance probe's, robust to particle disorder (a single particle moves
+    /// it by at most l0 / 2). In a shaped section the column stands on the section's bottom at
+    /// the gauge and around the internals it meets. In 3D gauge k stands at y =
+    /// `gauge_breadth[k]` (B / 2 where missing).
+    pub fn gauge_elevations(&self) -> Vec<f64> {
+        let sc = &self.scene;
+        let at: Vec<(f64, f64)> = sc
+            .gauges
+            .iter()
+            .enumerate()
+            .map(|(k, &x)| {
+                (
+                    x,
+                    sc.gauge_breadth
+                        .get(k)
+                        .copied()
+                        .unwrap_or(0.5 * sc.tank_breadth),
+                )
+            })
+            .collect();
+        self.surface_elevations_at(&at)
+    }
+
+    /// Free-surface elevation at tank-frame points (x, y), read as the gauges read it (y is
+    /// ignored in 2D).
+    pub fn surface_elevations_at(&self, points: &[(f64, f64)]) -> Vec<f64> {
+        let p = &self.particles;
+        let (kin, pivot, l0) = (&self.kinematics, self.pivot(), self.spacing());
+        let half = 2.0 * l0;
+        let hat = |d: f64| (1.0 - d.abs() / half).max(0.0);
+        let tank: Vec<VecD<D>> = p.position[..p.n_fluid]
+            .iter()
+            .map(|x| kin.to_tank(*x, pivot))
+            .collect();
+        points
+            .iter()
+            .map(|&(gx, gy)| {
+                let column = if D == 2 {
+                    tank.iter().map(|q| hat(q[0] - gx)).sum::<f64>() * l0 * l0 / half
+                } else {
+                    let weights = tank.iter().map(|q| hat(q[0] - gx) * hat(q[1] - gy));
+                    weights.sum::<f64>() * l0 * l0 * l0 / (half * half)
+                };
+                match &self.outline {
+                    Some(o) => o.level_above(gx, column),
+                    None => column,
+                }
+            })
+            .collect()
     }
 }

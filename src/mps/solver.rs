@@ -258,7 +258,7 @@ impl Solver3d {
     /// (any shape, with its internals) extruded across `tank_breadth` and closed by two end
     /// walls ([`prism`]); the kernel's spacing l0 = (dx dy dz)^(1/3). The pivot lies on the
     /// breadth's centre line, (pivot.x, B / 2, pivot.z). Sensors sit on any wetted face
-    /// (`Sensor::place_all_3d`); gauges are not placed in 3D yet: a scene with any is refused.
+    /// (`Sensor::place_all_3d`), gauges at (x, y) (`Solver::gauge_elevations`).
     pub fn new_3d(scene: SceneConfig, settings: SolverSettings) -> Result<Self, SceneError> {
         // The section's checks; the sensors' are the faces' (an end wall's lie inside it).
         let section_only = SceneConfig {
@@ -267,12 +267,13 @@ impl Solver3d {
         };
         let filled = ParticleScene::new(&section_only, settings.spacing);
         validate(&section_only, &filled, &settings)?;
-        if !scene.gauges.is_empty() {
+        let across = |&y: &f64| y.is_finite() && (0.0..=scene.tank_breadth).contains(&y);
+        if let Some(k) = scene.gauge_breadth.iter().position(|y| !across(y)) {
             return Err(SceneError {
-                parameter: "tank.gauges".into(),
+                parameter: format!("gauge[{}].y", k + 1),
                 message: format!(
-                    "{} given, but the 3D tank places none yet: give an empty list",
-                    scene.gauges.len()
+                    "must lie across the breadth, 0 to {} m, got {}",
+                    scene.tank_breadth, scene.gauge_breadth[k]
                 ),
             });
         }

@@ -238,6 +238,7 @@ impl Study {
                 .gauges
                 .clone()
                 .unwrap_or_else(|| default_probes::gauges(f.tank.length)),
+            gauge_breadth: Vec::new(),
             geometry,
         };
         if f.sensors.is_none() {

@@ -82,6 +82,9 @@ pub struct SceneConfig {
     pub sensor_face: SensorFace,
     /// Free-surface gauges: x positions in the tank frame.
     pub gauges: Vec<f64>,
+    /// Each gauge's place across the breadth, y \[m\], by gauge index (the 3D tank only; a
+    /// missing entry means the centre line, B / 2).
+    pub gauge_breadth: Vec<f64>,
     /// The section's shape and its internals (baffles, obstacles); the empty rectangle by
     /// default.
     pub geometry: TankGeometry,
@@ -113,6 +116,7 @@ impl Default for SceneConfig {
             sensor_breadth: vec![],
             sensor_face: SensorFace::Square,
             gauges: vec![0.05, 0.5, 0.95],
+            gauge_breadth: vec![],
             geometry: TankGeometry::default(),
         }
     }
