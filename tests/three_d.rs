@@ -349,3 +349,31 @@ fn a_column_spanning_the_breadth_breaks_as_martin_and_moyce_measured() {
     assert!(rms <= 0.10, "front RMS {rms}");
     assert!(height_error <= 0.05, "height error {height_error}");
 }
+
+/// A 3D state saved mid-run and restored into a fresh solver of the same scene continues bit
+/// for bit; a 2D state does not restore into it.
+#[test]
+fn a_restored_3d_state_continues_bit_for_bit() {
+    let scene = box_tank([0.2, 0.12, 0.2], 0.1);
+    let motion = Harmonic {
+        amplitude: SixDofPose::new([0.01, 0.01, 0.0, 0.05, 0.04, 0.1]),
+        omega: 6.0,
+        ramp: 0.1,
+    };
+    let mut s = solver(scene.clone(), 0.02);
+    s.advance_to(0.15, &motion).unwrap();
+    let saved = s.to_bytes();
+    s.advance_to(0.3, &motion).unwrap();
+    let mut restored = solver(scene.clone(), 0.02);
+    restored.restore_bytes(&saved).unwrap();
+    assert_eq!(restored.to_bytes(), saved);
+    restored.advance_to(0.3, &motion).unwrap();
+    assert_eq!(
+        restored.to_bytes(),
+        s.to_bytes(),
+        "the continuations differ"
+    );
+    assert!(restored.last_report().moment_vector().norm() > 0.0);
+    let plane = mps_tank::mps::Solver::new(scene, SolverSettings::default()).unwrap();
+    assert!(restored.restore_bytes(&plane.to_bytes()).is_err());
+}

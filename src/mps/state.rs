@@ -2,12 +2,11 @@
 //! Format: magic, version, then the scene, settings and state fields in a fixed order, all
 //! little-endian. The scene is checked against the receiving solver's scene on restore.
 
-use super::Vec2;
 use super::energy::EnergyBudget;
-use super::kinematics::{TankKinematics, TankPose};
 use super::pressure::reuse::{FrozenMultigrid, Source};
 use super::solver::{AdvanceReport, Solver};
 use crate::state_bytes::{Reader, StateError, Writer};
+use crate::tank::placement::{Kinematics, MatD, VecD};
 use sprs::CsMat;
 
 const MAGIC: &[u8; 8] = b"MPSTANK1";
@@ -17,18 +16,31 @@ const MAGIC: &[u8; 8] = b"MPSTANK1";
 /// 7: the report's energy budget follows the internals' loads.
 const VERSION: u32 = 7;
 
-fn write_vecs(w: &mut Writer, v: &[Vec2]) {
+fn write_vecs<const D: usize>(w: &mut Writer, v: &[VecD<D>]) {
     w.u64(v.len() as u64);
-    v.iter().for_each(|x| {
-        w.f64(x.x);
-        w.f64(x.y)
-    });
+    v.iter().for_each(|x| x.iter().for_each(|c| w.f64(*c)));
 }
 
-fn write_pose(w: &mut Writer, p: &TankPose) {
-    w.f64(p.x);
-    w.f64(p.z);
-    w.f64(p.theta);
+/// The entries below the diagonal of a skew matrix, column by column: a moment's components
+/// (the 2D moment alone in 2D).
+fn below_diagonal<const D: usize>(m: &MatD<D>) -> Vec<f64> {
+    (0..D)
+        .flat_map(|j| (j + 1..D).map(move |i| m[(i, j)]))
+        .collect()
+}
+
+/// The skew matrix of `below_diagonal`'s entries.
+fn skew_from<const D: usize>(entries: &[f64]) -> MatD<D> {
+    let mut m = MatD::<D>::zeros();
+    let mut k = 0;
+    for j in 0..D {
+        for i in j + 1..D {
+            m[(i, j)] = entries[k];
+            m[(j, i)] = -entries[k];
+            k += 1;
+        }
+    }
+    m
 }
 
 fn write_multigrid(w: &mut Writer, m: Option<&FrozenMultigrid>) {
@@ -49,13 +61,18 @@ fn write_multigrid(w: &mut Writer, m: Option<&FrozenMultigrid>) {
     w.f64s(a.data());
 }
 
-fn read_vecs(r: &mut Reader, expected: usize, what: &str) -> Result<Vec<Vec2>, StateError> {
+fn read_vecs<const D: usize>(
+    r: &mut Reader,
+    expected: usize,
+    what: &str,
+) -> Result<Vec<VecD<D>>, StateError> {
     let n = r.len(expected, what)?;
-    (0..n).map(|_| Ok(Vec2::new(r.f64()?, r.f64()?))).collect()
+    (0..n).map(|_| read_vector(r)).collect()
 }
 
-fn read_pose(r: &mut Reader) -> Result<TankPose, StateError> {
-    Ok(TankPose::new(r.f64()?, r.f64()?, r.f64()?))
+/// `n` numbers written without a length.
+fn raw_f64s(r: &mut Reader, n: usize) -> Result<Vec<f64>, StateError> {
+    (0..n).map(|_| r.f64()).collect()
 }
 
 fn read_multigrid(
@@ -98,6 +115,14 @@ fn read_multigrid(
     )))
 }
 
+fn read_vector<const D: usize>(r: &mut Reader) -> Result<VecD<D>, StateError> {
+    let mut v = VecD::<D>::zeros();
+    for c in v.iter_mut() {
+        *c = r.f64()?;
+    }
+    Ok(v)
+}
+
 /// Particle ids: fluid ids a permutation of 0..n_fluid, boundary ids their own index.
 fn read_ids(r: &mut Reader, n: usize, n_fluid: usize) -> Result<Vec<u32>, StateError> {
     r.len(n, "particle ids")?;
@@ -120,14 +145,18 @@ fn read_ids(r: &mut Reader, n: usize, n_fluid: usize) -> Result<Vec<u32>, StateE
         .collect()
 }
 
-/// Numbers that identify a scene: a state only restores into a solver built from the same one.
-fn fingerprint(s: &Solver) -> Vec<f64> {
+/// Numbers that identify a scene: a state only restores into a solver built from the same one
+/// (in 3D the dimension follows).
+fn fingerprint<const D: usize, K>(s: &Solver<D, K>) -> Vec<f64> {
     let mut v = s.scene.identity();
     v.extend([s.settings.spacing, s.particles.len() as f64]);
+    if D != 2 {
+        v.push(D as f64);
+    }
     v
 }
 
-impl Solver {
+impl<const D: usize, K: Kinematics<D>> Solver<D, K> {
     /// Serialises the complete mutable state.
     pub fn to_bytes(&self) -> Vec<u8> {
         let mut w = Writer::default();
@@ -136,13 +165,7 @@ impl Solver {
         w.f64s(&fingerprint(self));
         w.f64(self.time);
         w.u64(self.substeps_total);
-        for pose in [
-            &self.kinematics.pose,
-            &self.kinematics.velocity,
-            &self.kinematics.acceleration,
-        ] {
-            write_pose(&mut w, pose);
-        }
+        self.kinematics.coordinates().iter().for_each(|c| w.f64(*c));
         let p = &self.particles;
         write_vecs(&mut w, &p.position);
         write_vecs(&mut w, &p.velocity);
@@ -158,9 +181,8 @@ impl Solver {
         w.f64(l.ppe_residual);
         w.f64(l.max_courant);
         w.f64(l.min_pair_distance);
-        w.f64(l.force.x);
-        w.f64(l.force.y);
-        w.f64(l.planar_moment());
+        l.force.iter().for_each(|c| w.f64(*c));
+        below_diagonal(&l.moment).iter().for_each(|c| w.f64(*c));
         w.f64s(&l.sensor_max);
         w.f64s(&l.sensor_mean);
         w.f64s(&l.internal_loads.concat());
@@ -193,11 +215,8 @@ impl Solver {
         }
         let time = r.f64()?;
         let substeps_total = r.u64()?;
-        let kinematics = TankKinematics {
-            pose: read_pose(&mut r)?,
-            velocity: read_pose(&mut r)?,
-            acceleration: read_pose(&mut r)?,
-        };
+        let n_coordinates = K::AT_REST.coordinates().len();
+        let kinematics = K::from_coordinates(&raw_f64s(&mut r, n_coordinates)?);
         let n = self.particles.len();
         let position = read_vecs(&mut r, n, "positions")?;
         let velocity = read_vecs(&mut r, n, "velocities")?;
@@ -214,10 +233,10 @@ impl Solver {
             ppe_residual: r.f64()?,
             max_courant: r.f64()?,
             min_pair_distance: r.f64()?,
-            force: Vec2::new(r.f64()?, r.f64()?),
+            force: read_vector(&mut r)?,
             ..Default::default()
         };
-        last.set_planar_moment(r.f64()?);
+        last.moment = skew_from(&raw_f64s(&mut r, D * (D - 1) / 2)?);
         last.sensor_max = r.f64s(ns, "sensor maxima")?;
         last.sensor_mean = r.f64s(ns, "sensor means")?;
         let n_internals = self.scene.geometry.internals.len();

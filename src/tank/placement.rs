@@ -9,8 +9,8 @@
 //! ([`SixDofKinematics`]) each give one.
 
 use super::Vec2;
-use super::kinematics::TankKinematics;
-use super::six_dof::SixDofKinematics;
+use super::kinematics::{TankKinematics, TankPose};
+use super::six_dof::{SixDofKinematics, SixDofPose};
 use nalgebra::{SMatrix, SVector};
 
 /// A D-dimensional vector.
@@ -153,6 +153,12 @@ pub trait Kinematics<const D: usize>: Copy + std::fmt::Debug + PartialEq + Send 
 
     /// Rotates an inertial vector into the tank frame.
     fn rotate_to_tank(&self, v: VecD<D>) -> VecD<D>;
+
+    /// The pose's coordinates, then their rates, then their accelerations (a saved state's).
+    fn coordinates(&self) -> Vec<f64>;
+
+    /// The kinematics of `coordinates` (as many as `coordinates` gives).
+    fn from_coordinates(c: &[f64]) -> Self;
 }
 
 /// The 2D kinematics' own arithmetic (the placement's gives the same points to rounding).
@@ -186,6 +192,22 @@ impl Kinematics<2> for TankKinematics {
     fn rotate_to_tank(&self, v: VecD<2>) -> VecD<2> {
         TankKinematics::rotate_to_tank(self, v)
     }
+
+    fn coordinates(&self) -> Vec<f64> {
+        [self.pose, self.velocity, self.acceleration]
+            .iter()
+            .flat_map(|p| [p.x, p.z, p.theta])
+            .collect()
+    }
+
+    fn from_coordinates(c: &[f64]) -> Self {
+        let pose = |k: usize| TankPose::new(c[3 * k], c[3 * k + 1], c[3 * k + 2]);
+        TankKinematics {
+            pose: pose(0),
+            velocity: pose(1),
+            acceleration: pose(2),
+        }
+    }
 }
 
 impl Kinematics<3> for SixDofKinematics {
@@ -217,6 +239,22 @@ impl Kinematics<3> for SixDofKinematics {
 
     fn rotate_to_tank(&self, v: VecD<3>) -> VecD<3> {
         self.rotation().transpose() * v
+    }
+
+    fn coordinates(&self) -> Vec<f64> {
+        [self.pose, self.velocity, self.acceleration]
+            .iter()
+            .flat_map(|p| p.coordinates())
+            .collect()
+    }
+
+    fn from_coordinates(c: &[f64]) -> Self {
+        let pose = |k: usize| SixDofPose::new(std::array::from_fn(|i| c[6 * k + i]));
+        SixDofKinematics {
+            pose: pose(0),
+            velocity: pose(1),
+            acceleration: pose(2),
+        }
     }
 }
 
