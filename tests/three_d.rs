@@ -377,3 +377,48 @@ fn a_restored_3d_state_continues_bit_for_bit() {
     let plane = mps_tank::mps::Solver::new(scene, SolverSettings::default()).unwrap();
     assert!(restored.restore_bytes(&plane.to_bytes()).is_err());
 }
+
+/// A 3D frame as VTK PolyData: every active particle a point with its three tank-frame
+/// coordinates, spanning the tank's length, breadth and height.
+#[test]
+fn a_3d_frame_is_written_with_three_coordinates_per_particle() {
+    let s = solver(box_tank([0.2, 0.12, 0.2], 0.1), 0.02);
+    let dir = std::env::temp_dir().join(format!("mps-tank-vtp-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("frame.vtp");
+    mps_tank::study::output::write_vtp(&path, &s).unwrap();
+    let text = std::fs::read_to_string(&path).unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
+    let n = s.particles().n_active();
+    assert!(text.contains(&format!(r#"NumberOfPoints="{n}""#)));
+    let points = text
+        .split("<Points>")
+        .nth(1)
+        .unwrap()
+        .split("</Points>")
+        .next()
+        .unwrap();
+    let rows: Vec<[f64; 3]> = points
+        .lines()
+        .filter_map(|l| {
+            let v: Vec<f64> = l
+                .split_whitespace()
+                .filter_map(|x| x.parse().ok())
+                .collect();
+            (v.len() == 3).then(|| [v[0], v[1], v[2]])
+        })
+        .collect();
+    assert_eq!(rows.len(), n);
+    let span = |k: usize| {
+        let (lo, hi) = rows
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), r| {
+                (lo.min(r[k]), hi.max(r[k]))
+            });
+        hi - lo
+    };
+    // The wall layer lies half a spacing outside the faces: the spans exceed the inner sizes.
+    for (k, inner) in [0.2, 0.12, 0.2].into_iter().enumerate() {
+        assert!(span(k) > inner, "axis {k}: span {} m", span(k));
+    }
+}

@@ -3,6 +3,7 @@
 
 use crate::mps::Solver;
 use crate::mps::particles::Kind;
+use crate::tank::placement::{Kinematics, VecD};
 use std::fmt::Write as _;
 use std::io::Write;
 use std::path::Path;
@@ -57,12 +58,18 @@ pub fn timeseries_row(s: &Solver) -> String {
 
 /// Writes fluid and wall particles (tank frame) as a .vtp file: pressure, the velocity relative to
 /// the tank as a vector (for glyphs and stream tracers) and its magnitude, the kind (0 fluid,
-/// 1 wall) and the particle id (stable over a run: for tracks).
-pub fn write_vtp(path: &Path, s: &Solver) -> std::io::Result<()> {
+/// 1 wall) and the particle id (stable over a run: for tracks). A 2D section lies in
+/// ParaView's x-y plane (its z along y); a 3D tank keeps its axes.
+pub fn write_vtp<const D: usize, K: Kinematics<D>>(
+    path: &Path,
+    s: &Solver<D, K>,
+) -> std::io::Result<()> {
     let p = s.particles();
     let n = p.n_active();
     let kin = s.kinematics();
-    let pivot = s.scene().pivot;
+    let pivot = s.pivot();
+    // Three components: a 2D point padded with 0.
+    let xyz = |v: VecD<D>| (v[0], v[1], if D == 3 { v[2] } else { 0.0 });
     let mut f = std::io::BufWriter::new(std::fs::File::create(path)?);
     writeln!(f, r#"<?xml version="1.0"?>"#)?;
     writeln!(
@@ -78,8 +85,8 @@ pub fn write_vtp(path: &Path, s: &Solver) -> std::io::Result<()> {
         r#"<Points><DataArray type="Float64" NumberOfComponents="3" format="ascii">"#
     )?;
     for i in 0..n {
-        let q = kin.to_tank(p.position[i], pivot);
-        writeln!(f, "{} {} 0", q.x, q.y)?;
+        let (x, y, z) = xyz(kin.to_tank(p.position[i], pivot));
+        writeln!(f, "{x} {y} {z}")?;
     }
     writeln!(f, "</DataArray></Points>")?;
     writeln!(
@@ -91,14 +98,18 @@ pub fn write_vtp(path: &Path, s: &Solver) -> std::io::Result<()> {
     }
     // Velocity relative to the tank, in the tank frame (what the eye sees in the tank).
     let relative: Vec<_> = (0..n)
-        .map(|i| kin.rotate_to_tank(p.velocity[i] - kin.velocity_at_inertial(p.position[i], pivot)))
+        .map(|i| {
+            let wall = kin.velocity_of(kin.to_tank(p.position[i], pivot), pivot);
+            kin.rotate_to_tank(p.velocity[i] - wall)
+        })
         .collect();
     writeln!(
         f,
         r#"</DataArray><DataArray type="Float64" Name="velocity" NumberOfComponents="3" format="ascii">"#
     )?;
     for v in &relative {
-        writeln!(f, "{} {} 0", v.x, v.y)?;
+        let (x, y, z) = xyz(*v);
+        writeln!(f, "{x} {y} {z}")?;
     }
     writeln!(
         f,
