@@ -209,13 +209,13 @@ impl Sensor<3> {
             let y = scene.sensor_breadth.get(k).copied();
             let y = y.unwrap_or(0.5 * scene.tank_breadth);
             let point = VecD::<3>::new(at.x, y, at.y);
-            let Some(&(nearest, surface)) = faces.iter().min_by(|a, b| {
+            let nearest = faces.iter().min_by(|a, b| {
                 let d = |f: &(usize, VecD<3>)| (f.1 - point).norm();
                 d(a).total_cmp(&d(b))
-            }) else {
-                continue;
-            };
-            if (surface - point).norm() > layout.l0 || !y.is_finite() {
+            });
+            let on_face = |&&(_, s): &&(usize, VecD<3>)| (s - point).norm() <= layout.l0;
+            let Some(&(nearest, surface)) = nearest.filter(on_face).filter(|_| y.is_finite())
+            else {
                 return Err(SceneError {
                     parameter: format!("sensor[{}]", k + 1),
                     message: format!(
@@ -224,15 +224,18 @@ impl Sensor<3> {
                         at.x, at.y, scene.tank_breadth
                     ),
                 });
-            }
-            let normal = p.wall_normal[nearest - p.n_fluid];
+            };
+            let (normal, patch) = (
+                p.wall_normal[nearest - p.n_fluid],
+                p.wall_patch[nearest - p.n_fluid],
+            );
             let point = point - normal * (point - surface).dot(&normal);
             // The face's axes and the wall lattice's steps along them.
             let (axes, steps) = if normal.y.abs() > 0.5 {
                 ([VecD::<3>::x(), VecD::<3>::z()], [layout.dx, layout.dz])
             } else {
                 let along = normal.cross(&VecD::<3>::y()).normalize();
-                let share = p.wall_patch[nearest - p.n_fluid].length / dy;
+                let share = patch.length / dy;
                 ([VecD::<3>::y(), along], [dy, share])
             };
             let width = match scene.sensor_sizes.get(k) {
@@ -261,7 +264,7 @@ impl Sensor<3> {
             }
             let total: f64 = taps.iter().map(|t| t.1).sum();
             taps.iter_mut().for_each(|t| t.1 /= total);
-            let depth = p.wall_patch[nearest - p.n_fluid].depth;
+            let depth = patch.depth;
             if tap_depth
                 .iter()
                 .all(|d| (d - depth).abs() < 1e-9 * layout.l0)

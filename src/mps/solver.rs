@@ -135,11 +135,6 @@ impl AdvanceReport<2> {
     pub fn planar_moment(&self) -> f64 {
         self.moment[(1, 0)]
     }
-
-    /// Sets the moment from its planar value (`planar_moment`).
-    pub fn set_planar_moment(&mut self, m: f64) {
-        self.moment = MatD::<2>::new(0.0, -m, m, 0.0);
-    }
 }
 
 impl AdvanceReport<3> {
@@ -237,7 +232,10 @@ impl Solver {
                 scene.fluid_depth,
                 filled.fluid_mass(),
             ),
-            Some(_) => lattice_fluid(&particles.position[..particles.n_fluid], &layout, &scene),
+            Some(_) => {
+                let cell_mass = scene.density * layout.dx * layout.dz * scene.tank_breadth;
+                lattice_fluid(&particles.position[..particles.n_fluid], &layout, cell_mass)
+            }
         };
         let sensors = Sensor::place_all(&scene, &layout, &particles, outline.as_ref());
         Self::at_rest(
@@ -289,9 +287,8 @@ impl Solver3d {
             .iter()
             .map(|q| in_section(*q))
             .collect();
-        let mut carried = lattice_fluid(&section_points, &layout, &scene);
-        carried.mass *= dy / scene.tank_breadth;
-        carried.inertia *= dy / scene.tank_breadth;
+        let cell_mass = scene.density * layout.dx * dy * layout.dz;
+        let carried = lattice_fluid(&section_points, &layout, cell_mass);
         let sensors = Sensor::place_all_3d(&scene, &layout, dy, &particles)?;
         Self::at_rest(
             scene,
@@ -713,11 +710,10 @@ fn hydrostatic_start<const D: usize>(particles: &mut Particles<D>, scene: &Scene
     }
 }
 
-/// The liquid of fluid particles on the lattice as a rigid body: each carries dx dz of it, with
-/// the inertia of its own cell about its centre.
-fn lattice_fluid(fluid: &[Vec2], lay: &ParticleLayout, scene: &SceneConfig) -> CarriedFluid {
+/// The liquid of fluid particles on the lattice as a rigid body in the section plane: each
+/// carries `cell_mass` of it, with the inertia of its own dx x dz cell about its centre.
+fn lattice_fluid(fluid: &[Vec2], lay: &ParticleLayout, cell_mass: f64) -> CarriedFluid {
     let n = fluid.len().max(1) as f64;
-    let cell_mass = scene.density * lay.dx * lay.dz * scene.tank_breadth;
     let centroid = fluid.iter().sum::<Vec2>() / n;
     let spread: f64 = fluid.iter().map(|q| (q - centroid).norm_squared()).sum();
     let own = (lay.dx * lay.dx + lay.dz * lay.dz) / 12.0;

@@ -6,7 +6,7 @@ use super::energy::EnergyBudget;
 use super::pressure::reuse::{FrozenMultigrid, Source};
 use super::solver::{AdvanceReport, Solver};
 use crate::state_bytes::{Reader, StateError, Writer};
-use crate::tank::placement::{Kinematics, MatD, VecD};
+use crate::tank::placement::{Kinematics, VecD, below_diagonal, skew_from_below_diagonal};
 use sprs::CsMat;
 
 const MAGIC: &[u8; 8] = b"MPSTANK1";
@@ -19,28 +19,6 @@ const VERSION: u32 = 7;
 fn write_vecs<const D: usize>(w: &mut Writer, v: &[VecD<D>]) {
     w.u64(v.len() as u64);
     v.iter().for_each(|x| x.iter().for_each(|c| w.f64(*c)));
-}
-
-/// The entries below the diagonal of a skew matrix, column by column: a moment's components
-/// (the 2D moment alone in 2D).
-fn below_diagonal<const D: usize>(m: &MatD<D>) -> Vec<f64> {
-    (0..D)
-        .flat_map(|j| (j + 1..D).map(move |i| m[(i, j)]))
-        .collect()
-}
-
-/// The skew matrix of `below_diagonal`'s entries.
-fn skew_from<const D: usize>(entries: &[f64]) -> MatD<D> {
-    let mut m = MatD::<D>::zeros();
-    let mut k = 0;
-    for j in 0..D {
-        for i in j + 1..D {
-            m[(i, j)] = entries[k];
-            m[(j, i)] = -entries[k];
-            k += 1;
-        }
-    }
-    m
 }
 
 fn write_multigrid(w: &mut Writer, m: Option<&FrozenMultigrid>) {
@@ -182,7 +160,7 @@ impl<const D: usize, K: Kinematics<D>> Solver<D, K> {
         w.f64(l.max_courant);
         w.f64(l.min_pair_distance);
         l.force.iter().for_each(|c| w.f64(*c));
-        below_diagonal(&l.moment).iter().for_each(|c| w.f64(*c));
+        below_diagonal(&l.moment).for_each(|c| w.f64(*c));
         w.f64s(&l.sensor_max);
         w.f64s(&l.sensor_mean);
         w.f64s(&l.internal_loads.concat());
@@ -236,7 +214,7 @@ impl<const D: usize, K: Kinematics<D>> Solver<D, K> {
             force: read_vector(&mut r)?,
             ..Default::default()
         };
-        last.moment = skew_from(&raw_f64s(&mut r, D * (D - 1) / 2)?);
+        last.moment = skew_from_below_diagonal(&raw_f64s(&mut r, D * (D - 1) / 2)?);
         last.sensor_max = r.f64s(ns, "sensor maxima")?;
         last.sensor_mean = r.f64s(ns, "sensor means")?;
         let n_internals = self.scene.geometry.internals.len();

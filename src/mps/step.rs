@@ -30,7 +30,8 @@ use super::scheme::{self, Relaxation, SourceModel};
 use super::solver::{Solver, SolverSettings, StepProfile};
 use crate::tank::Outline;
 use crate::tank::placement::{
-    Kinematics, MatD, Placement, VecD, down, from_section, in_section, moment_bivector,
+    Kinematics, MatD, Placement, VecD, below_diagonal, down, from_section, in_section,
+    moment_bivector,
 };
 use rayon::prelude::*;
 use std::time::Instant;
@@ -169,12 +170,6 @@ fn magnitude<'v>(components: impl Iterator<Item = &'v f64>) -> f64 {
     components.fold(0.0, |m, c| m.hypot(*c))
 }
 
-/// The entries below the diagonal of a skew matrix: the 2D rate, or the 3D axial vector's
-/// components (up to sign).
-fn strictly_lower<const D: usize>(m: &MatD<D>) -> impl Iterator<Item = &f64> {
-    (0..D).flat_map(move |j| (j + 1..D).map(move |i| &m[(i, j)]))
-}
-
 /// The smallest accepted sub-step over the sub-step at rest (see `StepContext::min_dt`). In the
 /// default scene a 20 m jump of the tank within 20 ms (peak acceleration 3e4 g) still runs, in
 /// 2300 sub-steps; a 50 m one is refused.
@@ -186,7 +181,7 @@ impl<const D: usize> StepContext<'_, D> {
         let at = &self.now;
         let accel = self.gravity
             + magnitude(at.acceleration.iter())
-            + magnitude(strictly_lower(&at.spin_rate)) * self.bounds[0];
+            + magnitude(below_diagonal(&at.spin_rate)) * self.bounds[0];
         self.dt_limit(self.max_relative_speed(), accel)
     }
 

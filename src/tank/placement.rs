@@ -103,6 +103,27 @@ pub fn skew(w: VecD<3>) -> MatD<3> {
     MatD::<3>::new(0.0, -w.z, w.y, w.z, 0.0, -w.x, -w.y, w.x, 0.0)
 }
 
+/// The entries below the diagonal of a skew matrix, column by column: the 2D rate or moment
+/// alone in 2D, the 3D axial vector's components (up to sign and order) in 3D.
+pub fn below_diagonal<const D: usize>(m: &MatD<D>) -> impl Iterator<Item = &f64> {
+    (0..D).flat_map(move |j| (j + 1..D).map(move |i| &m[(i, j)]))
+}
+
+/// The skew matrix whose entries below the diagonal are `entries`, in `below_diagonal`'s
+/// order.
+pub fn skew_from_below_diagonal<const D: usize>(entries: &[f64]) -> MatD<D> {
+    let mut m = MatD::<D>::zeros();
+    let mut k = 0;
+    for j in 0..D {
+        for i in j + 1..D {
+            m[(i, j)] = entries[k];
+            m[(j, i)] = -entries[k];
+            k += 1;
+        }
+    }
+    m
+}
+
 /// Gravity's acceleration `g` along -z, the last axis.
 pub fn down<const D: usize>(g: f64) -> VecD<D> {
     let mut v = VecD::<D>::zeros();
@@ -127,9 +148,8 @@ pub fn in_section<const D: usize>(q: VecD<D>) -> Vec2 {
 }
 
 /// The tank's kinematics at one instant in D dimensions, as a solver reads it: the 2D section's
-/// ([`TankKinematics`]) or six degrees of freedom's
-/// ([`SixDofKinematics`]). Points are tank-frame positions,
-/// `pivot` the point the tank rotates about (tank frame).
+/// ([`TankKinematics`]) or six degrees of freedom's ([`SixDofKinematics`]). Points are
+/// tank-frame positions, `pivot` the point the tank rotates about (tank frame).
 pub trait Kinematics<const D: usize>: Copy + std::fmt::Debug + PartialEq + Send + Sync {
     /// The tank at rest at its zero pose.
     const AT_REST: Self;

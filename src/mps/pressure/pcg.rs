@@ -24,8 +24,8 @@ pub enum Preconditioner {
     Multigrid,
     /// The default: in 2D multigrid, kept across sub-steps by the solver; faster than IC(0)
     /// from a few hundred to tens of thousands of unknowns (`scripts/bench`,
-    /// docs/performance.md). In 3D Jacobi: there a smoothed-aggregation set-up (dense coarse operators
-    /// at about 80 entries a row) costs over a hundred Jacobi-preconditioned solves.
+    /// docs/performance.md). In 3D Jacobi: there a smoothed-aggregation set-up (dense coarse
+    /// operators at about 80 entries a row) costs over a hundred Jacobi-preconditioned solves.
     Auto,
 }
 
